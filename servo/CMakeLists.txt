@@ -1,0 +1,16 @@
+# servo/: the perception/servo library (optical flow, RGB-D geometry, rigid fitting, FlowControl
+# servoing, demonstration store, demo-selection distances). It knows nothing of trees or robots.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video optflow)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB_RECURSE servo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(servotree_servo SHARED ${servo_sources})
+add_library(servotree::servo ALIAS servotree_servo)
+set_target_properties(servotree_servo PROPERTIES OUTPUT_NAME servotree_servo EXPORT_NAME servo)
+target_include_directories(servotree_servo
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(servotree_servo
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE opencv_video opencv_optflow nlohmann_json::nlohmann_json)

@@ -1,0 +1,13 @@
+// Conversion of an RGB frame into the single-channel 8-bit image the dense optical-flow
+// backends work on, so that demo frames can be converted once and cached (see demo_set.hpp).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace servotree::servo {
+
+// Grey-level image (CV_8UC1) of an RGB image (CV_8UC3, R, G, B order); a CV_8UC1 input is
+// returned as is (shared data). Throws std::invalid_argument for other types.
+cv::Mat flowInputGray(const cv::Mat& rgb);
+
+}  // namespace servotree::servo

@@ -1,0 +1,10 @@
+# Unit tests of the servo library, on synthetic data (rendered RGB-D views, toy problems).
+# Test suites are named Servo*, so `ctest -R Servo` selects them.
+find_package(nlohmann_json 3 REQUIRED)
+servotree_add_test(servo_tests
+  SOURCES
+    support/temp_dir.cpp
+    test_demo_store.cpp
+    test_demo_set.cpp
+  LIBS servotree::servo nlohmann_json::nlohmann_json)
+target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
