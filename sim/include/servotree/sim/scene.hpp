@@ -1,0 +1,134 @@
+// A scene description loaded from a JSON data file (sim/scenes/*.json, documented in docs/sim.md):
+// table, shape-sorter box and holes, blocks, how block poses are drawn for a seed, lights,
+// background and the wrist camera. Change a scene by editing its file, no recompiling.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "servotree/sim/shapes.hpp"
+
+namespace servotree::sim {
+
+/// Thrown for an unreadable or invalid scene file; what() names the file and the field,
+/// e.g. "scenes/x.json: blocks[1].mass_kg: expected a number > 0, got -1".
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class TextureKind { kPlain, kChecker, kNoise };
+
+struct Material {
+  Eigen::Vector3d color{0.7, 0.7, 0.7};  ///< linear RGB in 0..1
+  TextureKind texture = TextureKind::kPlain;
+  double texture_scale_m = 0.05;  ///< checker square size / noise cell size
+  double texture_contrast = 0.15;  ///< 0 = plain colour
+};
+
+struct TableSpec {
+  Eigen::Vector2d center_m{0.45, 0.0};  ///< in the robot base frame (the table top is z = 0)
+  Eigen::Vector2d size_m{1.2, 1.2};
+  double thickness_m = 0.04;
+  double friction = 0.6;
+  Material material;
+};
+
+struct HoleSpec {
+  std::string name;         ///< also the name of the block shape that fits it
+  ShapeKind shape = ShapeKind::kSquare;
+  double size_m = 0.04;      ///< nominal block size the hole is cut for
+  double clearance_m = 0.003;  ///< gap on every side
+  Eigen::Vector2d center_m{0, 0};  ///< in the box frame
+  double yaw_rad = 0.0;      ///< in the box frame
+};
+
+struct BoxSpec {
+  Eigen::Vector2d center_m{0.5, 0.2};  ///< base frame
+  double yaw_rad = 0.0;
+  Eigen::Vector3d outer_size_m{0.30, 0.12, 0.12};  ///< x (along the holes), y, height
+  double wall_thickness_m = 0.008;
+  double lid_thickness_m = 0.010;
+  double friction = 0.5;
+  Material material;
+  std::vector<HoleSpec> holes;
+};
+
+struct BlockSpec {
+  std::string name;
+  ShapeKind shape = ShapeKind::kSquare;
+  double size_m = 0.04;    ///< square side, circle diameter, triangle side
+  double height_m = 0.04;
+  double mass_kg = 0.05;
+  double friction = 0.8;
+  std::string hole;        ///< name of the hole it belongs in
+  Material material;
+};
+
+enum class PlacementMode { kScatter, kTower };
+
+/// How block poses are drawn for a seed (base frame). Scatter: independent uniform positions,
+/// at least min_separation_m apart and clear of the box. Tower: stacked in a random order at one
+/// drawn position, each with its own drawn yaw.
+struct PlacementSpec {
+  PlacementMode mode = PlacementMode::kScatter;
+  Eigen::Vector2d x_range_m{0.35, 0.60};
+  Eigen::Vector2d y_range_m{-0.30, -0.05};
+  Eigen::Vector2d yaw_range_rad{-3.14159, 3.14159};
+  double min_separation_m = 0.10;
+};
+
+struct LightSpec {
+  Eigen::Vector3d direction{-0.3, 0.2, -1.0};  ///< direction the light travels, base frame
+  Eigen::Vector3d color{1.0, 1.0, 1.0};
+  double intensity = 0.8;
+};
+
+struct CameraSpec {
+  int width_px = 256;
+  int height_px = 256;
+  double fx_per_width = 0.961;  ///< D435 colour camera: fx = 615 px at 640 wide
+  double near_m = 0.02;
+  double far_m = 4.0;
+  Eigen::Vector3d p_tcp_cam_m{0.07, 0.0, -0.10};  ///< wrist camera position in the TCP frame
+  double pitch_rad = -0.30;  ///< tilt of the optical axis towards the fingers (about TCP y)
+};
+
+struct PhysicsSpec {
+  double rate_hz = 240.0;
+  double gravity_mps2 = 9.81;
+  int solver_iterations = 50;
+  double control_rate_hz = 20.0;  ///< Robot::advance() period
+};
+
+struct SceneSpec {
+  std::string name;
+  std::string source;  ///< file it was loaded from (for messages)
+  PhysicsSpec physics;
+  TableSpec table;
+  BoxSpec box;
+  std::vector<BlockSpec> blocks;
+  PlacementSpec placement;
+  std::vector<LightSpec> lights;
+  double ambient = 0.35;
+  Eigen::Vector3d background{0.55, 0.62, 0.70};
+  CameraSpec wrist_camera;
+
+  /// Index of the block called `name`; throws SceneError listing the names when there is none.
+  int blockIndex(const std::string& name) const;
+  int holeIndex(const std::string& name) const;
+};
+
+/// Parses and validates a scene file; throws SceneError naming the file and the field.
+SceneSpec loadScene(const std::string& path);
+/// Same, from JSON text; `source` names it in messages.
+SceneSpec parseScene(const std::string& json_text, const std::string& source);
+
+/// The folder holding the shipped scenes (sim/scenes in the source tree).
+std::string shippedSceneDir();
+/// `name_or_path` as given when it names an existing file, else shippedSceneDir()/NAME.json.
+std::string resolveScenePath(const std::string& name_or_path);
+
+}  // namespace servotree::sim

@@ -1,0 +1,104 @@
+// The simulated shape-sorting world: a Bullet 3 (double precision) multibody world at a fixed
+// rate holding the table, the sorter box (static, built from convex pieces), the blocks and the
+// Panda with its force-limited parallel gripper. Deterministic for a scene and seed.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "servotree/sim/panda_model.hpp"
+#include "servotree/sim/scene.hpp"
+#include "servotree/sim/visual.hpp"
+
+namespace servotree::sim {
+
+/// Where a block is, as the success check sees it.
+struct BlockStatus {
+  bool inserted = false;    ///< inside the box, having passed through its own hole
+  bool inside_box = false;  ///< below the lid and within the walls, through whichever hole
+  std::string hole_passed;  ///< name of the hole it went through; empty if none
+  bool fell_off_table = false;
+  bool resting_on_table = false;
+};
+
+/// Random gripper opening while a block is carried (the recovery experiment): each time the
+/// gripper closes on something, with `probability` it opens again after a delay drawn
+/// uniformly from [min_delay_s, max_delay_s].
+struct FaultSpec {
+  double probability = 0.0;
+  std::uint64_t seed = 0;
+  double min_delay_s = 0.3;
+  double max_delay_s = 1.5;
+};
+
+struct GripperSpec {
+  double max_width_m = 0.08;
+  double force_N = 40.0;        ///< squeeze force of each finger when closing
+  double speed_mps = 0.10;      ///< finger speed
+  double pad_friction = 1.2;
+};
+
+class World {
+ public:
+  World(const SceneSpec& scene, std::uint64_t seed, const GripperSpec& gripper = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const SceneSpec& scene() const;
+  std::uint64_t seed() const;
+  double timeStep() const;  ///< seconds per step()
+  double time() const;      ///< simulated seconds since construction
+  std::int64_t stepCount() const;
+
+  /// Advances the physics by one step of 1 / rate_hz.
+  void step();
+  void stepFor(double seconds);
+
+  // --- blocks ---------------------------------------------------------------------------
+  int blockCount() const;
+  Eigen::Isometry3d blockPose(int block) const;  ///< base frame, block centre
+  Eigen::Vector3d blockLinearVelocity(int block) const;
+  /// Puts a block at rest at a pose (scene set-up and tests only; never used by the robot).
+  void placeBlock(int block, const Eigen::Isometry3d& T_base_block);
+  BlockStatus blockStatus(int block) const;
+  /// Pose of a hole's centre on the lid top surface, base frame (z up).
+  Eigen::Isometry3d holePose(int hole) const;
+  /// Top surface height of the lid (base frame z).
+  double lidTopZ() const;
+
+  // --- arm ------------------------------------------------------------------------------
+  JointVector jointPositions() const;
+  JointVector jointVelocities() const;
+  /// Puts the arm at q at rest (initial set-up only; motion goes through setJointTargets).
+  void resetArm(const JointVector& q);
+  /// Joint motor set-points for the next steps (position + feed-forward velocity).
+  void setJointTargets(const JointVector& q, const JointVector& qd);
+  Eigen::Isometry3d T_base_tcp() const;
+  /// Pose of a multibody link's collision frame as Bullet holds it (0..6 = arm links 1..7).
+  Eigen::Isometry3d linkPoseFromPhysics(int link) const;
+
+  // --- gripper --------------------------------------------------------------------------
+  void commandGripper(bool close);
+  bool gripperClosedCommand() const;
+  double gripperWidth() const;  ///< distance between the pads, metres
+  bool gripperMoving() const;
+  void setFault(const FaultSpec& fault);
+  int faultsFired() const;
+
+  // --- rendering ------------------------------------------------------------------------
+  const std::vector<VisualPart>& visualParts() const;
+  /// Pose of each visual body (index 0 = fixed world frame), base frame.
+  std::vector<Eigen::Isometry3d> bodyPoses() const;
+  /// Hash-free fingerprint of all poses, for determinism checks.
+  std::vector<double> stateVector() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace servotree::sim

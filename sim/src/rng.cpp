@@ -1,0 +1,14 @@
+#include "servotree/sim/rng.hpp"
+
+#include <cmath>
+
+namespace servotree::sim {
+
+double Rng::normal() {
+  double u1 = uniform();
+  while (u1 <= 1e-300) u1 = uniform();
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+}  // namespace servotree::sim

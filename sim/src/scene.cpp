@@ -1,0 +1,294 @@
+#include "servotree/sim/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace servotree::sim {
+namespace {
+
+using nlohmann::json;
+
+// Reads fields of one JSON object, naming "file: path.field" in every error.
+class Reader {
+ public:
+  Reader(const json& j, std::string source, std::string path)
+      : j_(j), source_(std::move(source)), path_(std::move(path)) {
+    if (!j_.is_object()) fail("", "expected an object");
+  }
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    std::string where = path_;
+    if (!field.empty()) where += (where.empty() ? "" : ".") + field;
+    throw SceneError(source_ + ": " + (where.empty() ? "" : where + ": ") + what);
+  }
+
+  bool has(const char* f) const { return j_.contains(f); }
+  const json& raw(const char* f) const { return j_.at(f); }
+  std::string childPath(const std::string& f) const { return path_.empty() ? f : path_ + "." + f; }
+  const std::string& source() const { return source_; }
+
+  Reader child(const char* f) const {
+    if (!j_.contains(f)) fail(f, "missing");
+    if (!j_.at(f).is_object()) fail(f, "expected an object");
+    return Reader(j_.at(f), source_, childPath(f));
+  }
+
+  double number(const char* f, double fallback, double lo = -INFINITY, double hi = INFINITY,
+                bool required = false) const {
+    if (!j_.contains(f)) {
+      if (required) fail(f, "missing");
+      return fallback;
+    }
+    const json& v = j_.at(f);
+    if (!v.is_number()) fail(f, "expected a number, got " + v.dump());
+    const double x = v.get<double>();
+    if (!(x >= lo && x <= hi)) {
+      std::ostringstream s;
+      s << "expected a number in [" << lo << ", " << hi << "], got " << x;
+      fail(f, s.str());
+    }
+    return x;
+  }
+  double positive(const char* f, double fallback, bool required = false) const {
+    const double x = number(f, fallback, -INFINITY, INFINITY, required);
+    if (!(x > 0)) fail(f, "expected a number > 0, got " + j_.at(f).dump());
+    return x;
+  }
+  std::string text(const char* f, const std::string& fallback, bool required = false) const {
+    if (!j_.contains(f)) {
+      if (required) fail(f, "missing");
+      return fallback;
+    }
+    if (!j_.at(f).is_string()) fail(f, "expected a string, got " + j_.at(f).dump());
+    return j_.at(f).get<std::string>();
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const char* f, const Eigen::Matrix<double, N, 1>& fallback,
+                                  bool required = false) const {
+    if (!j_.contains(f)) {
+      if (required) fail(f, "missing");
+      return fallback;
+    }
+    const json& v = j_.at(f);
+    if (!v.is_array() || v.size() != N) fail(f, "expected an array of " + std::to_string(N) + " numbers");
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+      if (!v[i].is_number()) fail(f, "element " + std::to_string(i) + " is not a number");
+      out[i] = v[i].get<double>();
+    }
+    return out;
+  }
+  Eigen::Vector2d range(const char* f, const Eigen::Vector2d& fallback) const {
+    Eigen::Vector2d r = vec<2>(f, fallback);
+    if (r[0] > r[1]) fail(f, "range minimum exceeds maximum");
+    return r;
+  }
+
+ private:
+  const json& j_;
+  std::string source_;
+  std::string path_;
+};
+
+Eigen::Vector3d color(const Reader& r, const char* f, const Eigen::Vector3d& fallback) {
+  const Eigen::Vector3d c = r.vec<3>(f, fallback);
+  for (int i = 0; i < 3; ++i)
+    if (c[i] < 0 || c[i] > 1) r.fail(f, "colour components must lie in [0, 1]");
+  return c;
+}
+
+Material material(const Reader& r, const Material& fallback) {
+  Material m = fallback;
+  m.color = color(r, "color", fallback.color);
+  const std::string tex = r.text("texture", "");
+  if (tex == "plain") m.texture = TextureKind::kPlain;
+  else if (tex == "checker") m.texture = TextureKind::kChecker;
+  else if (tex == "noise") m.texture = TextureKind::kNoise;
+  else if (!tex.empty()) r.fail("texture", "unknown texture '" + tex + "' (plain, checker, noise)");
+  m.texture_scale_m = r.positive("texture_scale_m", fallback.texture_scale_m);
+  m.texture_contrast = r.number("texture_contrast", fallback.texture_contrast, 0.0, 1.0);
+  return m;
+}
+
+ShapeKind shape(const Reader& r) {
+  const std::string s = r.text("shape", "", true);
+  try {
+    return shapeKindFromString(s);
+  } catch (const std::invalid_argument& e) {
+    r.fail("shape", e.what());
+  }
+}
+
+template <typename F>
+void eachObject(const Reader& parent, const json& root, const char* field, F&& f) {
+  if (!root.contains(field)) parent.fail(field, "missing");
+  const json& arr = root.at(field);
+  if (!arr.is_array()) parent.fail(field, "expected an array");
+  for (std::size_t i = 0; i < arr.size(); ++i)
+    f(Reader(arr[i], parent.source(), parent.childPath(field) + "[" + std::to_string(i) + "]"));
+}
+
+void validateGeometry(const SceneSpec& s, const Reader& root) {
+  const BoxSpec& b = s.box;
+  if (2 * b.wall_thickness_m >= std::min(b.outer_size_m.x(), b.outer_size_m.y()))
+    root.fail("box.wall_thickness_m", "walls leave no inside");
+  if (b.lid_thickness_m >= b.outer_size_m.z() - 0.01) root.fail("box.lid_thickness_m", "lid fills the box");
+  // Each hole must fit in its cell of the lid (the lid is cut into one cell per hole along x).
+  std::vector<HoleSpec> holes = b.holes;
+  for (std::size_t i = 0; i < holes.size(); ++i) {
+    const Polygon2 outline = shapeOutline(holes[i].shape, holes[i].size_m, holes[i].clearance_m);
+    const double inner_x = b.outer_size_m.x() / 2 - b.wall_thickness_m;
+    const double inner_y = b.outer_size_m.y() / 2 - b.wall_thickness_m;
+    for (const auto& v0 : outline) {
+      const Eigen::Vector2d v = Eigen::Rotation2Dd(holes[i].yaw_rad) * v0 + holes[i].center_m;
+      if (std::abs(v.x()) > inner_x - 0.002 || std::abs(v.y()) > inner_y - 0.002)
+        root.fail("box.holes[" + std::to_string(i) + "]", "hole reaches the box walls");
+    }
+    for (std::size_t k = 0; k < holes.size(); ++k)
+      if (k != i && holes[k].name == holes[i].name)
+        root.fail("box.holes[" + std::to_string(i) + "].name", "duplicate hole name '" + holes[i].name + "'");
+  }
+  for (std::size_t i = 0; i < s.blocks.size(); ++i) {
+    const std::string f = "blocks[" + std::to_string(i) + "]";
+    if (s.holeIndex(s.blocks[i].hole) < 0) root.fail(f + ".hole", "no hole named '" + s.blocks[i].hole + "'");
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.blocks[k].name == s.blocks[i].name) root.fail(f + ".name", "duplicate block name '" + s.blocks[i].name + "'");
+  }
+}
+
+}  // namespace
+
+int SceneSpec::blockIndex(const std::string& n) const {
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    if (blocks[i].name == n) return static_cast<int>(i);
+  std::string names;
+  for (const auto& b : blocks) names += (names.empty() ? "" : ", ") + b.name;
+  throw SceneError("scene '" + name + "' has no block '" + n + "' (blocks: " + names + ")");
+}
+
+int SceneSpec::holeIndex(const std::string& n) const {
+  for (std::size_t i = 0; i < box.holes.size(); ++i)
+    if (box.holes[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+SceneSpec parseScene(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError(source + ": not valid JSON: " + e.what());
+  }
+  SceneSpec s;
+  s.source = source;
+  const Reader root(j, source, "");
+  s.name = root.text("name", "", true);
+
+  if (root.has("physics")) {
+    const Reader p = root.child("physics");
+    s.physics.rate_hz = p.number("rate_hz", 240.0, 60.0, 2000.0);
+    s.physics.gravity_mps2 = p.number("gravity_mps2", 9.81, 0.0, 50.0);
+    s.physics.solver_iterations = static_cast<int>(p.number("solver_iterations", 50, 1, 1000));
+    s.physics.control_rate_hz = p.number("control_rate_hz", 20.0, 1.0, s.physics.rate_hz);
+  }
+  {
+    const Reader t = root.child("table");
+    s.table.center_m = t.vec<2>("center_m", s.table.center_m);
+    s.table.size_m = t.vec<2>("size_m", s.table.size_m);
+    if (s.table.size_m.minCoeff() <= 0) t.fail("size_m", "sizes must be > 0");
+    s.table.thickness_m = t.positive("thickness_m", s.table.thickness_m);
+    s.table.friction = t.number("friction", s.table.friction, 0.0, 5.0);
+    if (t.has("material")) s.table.material = material(t.child("material"), s.table.material);
+  }
+  {
+    const Reader b = root.child("box");
+    s.box.center_m = b.vec<2>("center_m", s.box.center_m, true);
+    s.box.yaw_rad = b.number("yaw_rad", 0.0);
+    s.box.outer_size_m = b.vec<3>("outer_size_m", s.box.outer_size_m, true);
+    if (s.box.outer_size_m.minCoeff() <= 0) b.fail("outer_size_m", "sizes must be > 0");
+    s.box.wall_thickness_m = b.positive("wall_thickness_m", s.box.wall_thickness_m);
+    s.box.lid_thickness_m = b.positive("lid_thickness_m", s.box.lid_thickness_m);
+    s.box.friction = b.number("friction", s.box.friction, 0.0, 5.0);
+    if (b.has("material")) s.box.material = material(b.child("material"), s.box.material);
+    eachObject(b, j.at("box"), "holes", [&](const Reader& h) {
+      HoleSpec hole;
+      hole.name = h.text("name", "", true);
+      hole.shape = shape(h);
+      hole.size_m = h.positive("size_m", 0, true);
+      hole.clearance_m = h.number("clearance_m", 0.003, 0.0, 0.05);
+      hole.center_m = h.vec<2>("center_m", hole.center_m, true);
+      hole.yaw_rad = h.number("yaw_rad", 0.0);
+      s.box.holes.push_back(hole);
+    });
+  }
+  eachObject(root, j, "blocks", [&](const Reader& r) {
+    BlockSpec b;
+    b.name = r.text("name", "", true);
+    b.shape = shape(r);
+    b.size_m = r.positive("size_m", 0, true);
+    b.height_m = r.positive("height_m", 0, true);
+    b.mass_kg = r.positive("mass_kg", 0, true);
+    b.friction = r.number("friction", b.friction, 0.0, 5.0);
+    b.hole = r.text("hole", b.name);
+    if (r.has("material")) b.material = material(r.child("material"), b.material);
+    if (b.size_m > 0.075) r.fail("size_m", "wider than the gripper opens (0.075 m max)");
+    s.blocks.push_back(b);
+  });
+  if (s.blocks.empty()) root.fail("blocks", "at least one block is needed");
+  {
+    const Reader p = root.child("placement");
+    const std::string mode = p.text("mode", "scatter");
+    if (mode == "scatter") s.placement.mode = PlacementMode::kScatter;
+    else if (mode == "tower") s.placement.mode = PlacementMode::kTower;
+    else p.fail("mode", "unknown mode '" + mode + "' (scatter, tower)");
+    s.placement.x_range_m = p.range("x_range_m", s.placement.x_range_m);
+    s.placement.y_range_m = p.range("y_range_m", s.placement.y_range_m);
+    s.placement.yaw_range_rad = p.range("yaw_range_rad", s.placement.yaw_range_rad);
+    s.placement.min_separation_m = p.number("min_separation_m", s.placement.min_separation_m, 0.0, 1.0);
+  }
+  if (j.contains("lights")) {
+    eachObject(root, j, "lights", [&](const Reader& r) {
+      LightSpec l;
+      l.direction = r.vec<3>("direction", l.direction, true);
+      if (l.direction.norm() < 1e-9) r.fail("direction", "must not be zero");
+      l.color = color(r, "color", l.color);
+      l.intensity = r.number("intensity", l.intensity, 0.0, 10.0);
+      s.lights.push_back(l);
+    });
+  } else {
+    s.lights.push_back(LightSpec{});
+  }
+  s.ambient = root.number("ambient", s.ambient, 0.0, 1.0);
+  s.background = color(root, "background", s.background);
+  if (root.has("wrist_camera")) {
+    const Reader c = root.child("wrist_camera");
+    s.wrist_camera.width_px = static_cast<int>(c.number("width_px", 256, 16, 4096));
+    s.wrist_camera.height_px = static_cast<int>(c.number("height_px", 256, 16, 4096));
+    s.wrist_camera.fx_per_width = c.number("fx_per_width", s.wrist_camera.fx_per_width, 0.1, 10.0);
+    s.wrist_camera.near_m = c.number("near_m", s.wrist_camera.near_m, 0.001, 1.0);
+    s.wrist_camera.far_m = c.number("far_m", s.wrist_camera.far_m, s.wrist_camera.near_m * 2, 100.0);
+    s.wrist_camera.p_tcp_cam_m = c.vec<3>("p_tcp_cam_m", s.wrist_camera.p_tcp_cam_m);
+    s.wrist_camera.pitch_rad = c.number("pitch_rad", s.wrist_camera.pitch_rad, -1.5, 1.5);
+  }
+  validateGeometry(s, root);
+  return s;
+}
+
+SceneSpec loadScene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open scene file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseScene(buffer.str(), path);
+}
+
+std::string shippedSceneDir() { return SERVOTREE_SIM_SCENE_DIR; }
+
+std::string resolveScenePath(const std::string& name_or_path) {
+  if (std::ifstream(name_or_path).good() && name_or_path.find(".json") != std::string::npos) return name_or_path;
+  return shippedSceneDir() + "/" + name_or_path + ".json";
+}
+
+}  // namespace servotree::sim

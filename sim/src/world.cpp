@@ -1,0 +1,596 @@
+#include "servotree/sim/world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "servotree/sim/placement.hpp"
+#include "servotree/sim/rng.hpp"
+
+namespace servotree::sim {
+namespace {
+
+constexpr double kMargin_m = 0.0005;  // small collision margins keep millimetre clearances real
+
+// Collision groups: the inner arm links never reach the table or the blocks, so they collide
+// with nothing and cost nothing.
+constexpr int kGroupStatic = 1, kGroupBlock = 2, kGroupArm = 4;
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btTransform bt(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(Eigen::Vector3d(T.translation())));
+}
+Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  T.translation() = eig(t.getOrigin());
+  return T;
+}
+btQuaternion btq(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+// Capsule between two points of a link frame, as (shape transform, radius, length).
+struct Segment {
+  Eigen::Vector3d a, b;
+  double radius;
+};
+
+Eigen::Isometry3d segmentFrame(const Segment& s) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d d = s.b - s.a;
+  T.translation() = 0.5 * (s.a + s.b);
+  if (d.norm() > 1e-9) T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+  return T;
+}
+
+// Primitive shapes of each arm link (in its DH frame), approximating the Panda's outer hull.
+std::vector<Segment> linkSegments(int link) {
+  switch (link) {
+    case 0: return {{{0, 0, -0.20}, {0, 0, -0.03}, 0.060}};
+    case 1: return {{{0, 0, 0}, {0, -0.20, 0}, 0.060}};
+    case 2: return {{{0, 0, -0.12}, {0, 0, 0.0}, 0.060}, {{0, 0, 0}, {0.0825, 0, 0}, 0.055}};
+    case 3: return {{{0, 0, 0}, {-0.0825, 0, 0}, 0.055}, {{-0.0825, 0, 0}, {-0.0825, 0.26, 0}, 0.050}};
+    case 4: return {{{0, 0, -0.10}, {0, 0, 0.0}, 0.045}};
+    case 5: return {{{0, 0, 0}, {0.088, 0, 0}, 0.045}};
+    case 6: return {{{0, 0, -0.02}, {0, 0, 0.09}, 0.040}};
+    default: return {};
+  }
+}
+
+constexpr double kLinkMass_kg[7] = {2.7, 2.7, 2.4, 2.4, 2.6, 1.5, 1.2};
+constexpr double kFingerBase_m = 0.0584;   // finger root along the hand z from the flange
+constexpr double kPadLength_m = 0.050;     // along the hand z
+constexpr double kPadDepth_m = 0.020;      // along the hand x
+constexpr double kPadThickness_m = 0.010;  // along the closing direction
+const Eigen::Vector3d kHandHalf_m{0.030, 0.100, 0.029};
+
+}  // namespace
+
+struct World::Impl {
+  SceneSpec scene;
+  std::uint64_t seed;
+  GripperSpec gripper;
+  double dt = 1.0 / 240;
+  std::int64_t steps = 0;
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> statics;
+  std::vector<std::unique_ptr<btRigidBody>> blocks;
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+
+  std::unique_ptr<btMultiBody> arm;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // 7 arm joints, then 2 fingers
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+
+  std::vector<VisualPart> visuals;
+  Eigen::Isometry3d T_base_box = Eigen::Isometry3d::Identity();
+  std::vector<Polygon2> hole_outlines;  // box frame
+  std::vector<BlockStatus> status;
+  std::vector<double> previous_z;
+
+  bool close_cmd = false;
+  FaultSpec fault;
+  std::unique_ptr<Rng> fault_rng;
+  double fault_time = -1;  // pending forced opening time, < 0 for none
+  bool fault_open = false;  // fingers forced open despite the close command
+  int faults = 0;
+  double close_start_time = -1;
+
+  Impl(const SceneSpec& s, std::uint64_t sd, const GripperSpec& g) : scene(s), seed(sd), gripper(g) {
+    dt = 1.0 / scene.physics.rate_hz;
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+    world->setGravity(btVector3(0, 0, -scene.physics.gravity_mps2));
+    world->getSolverInfo().m_numIterations = scene.physics.solver_iterations;
+    world->getSolverInfo().m_splitImpulse = 1;
+    // Deterministic solver order: no randomised constraint order.
+    world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+    visuals.reserve(256);
+    buildTable();
+    buildBox();
+    buildBlocks();
+    buildArm();
+    status.resize(blocks.size());
+    previous_z.resize(blocks.size());
+    for (std::size_t i = 0; i < blocks.size(); ++i) previous_z[i] = blocks[i]->getWorldTransform().getOrigin().z();
+  }
+
+  ~Impl() {
+    for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+    for (auto& l : limits) world->removeMultiBodyConstraint(l.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    if (arm) world->removeMultiBody(arm.get());
+    for (auto& b : blocks) world->removeRigidBody(b.get());
+    for (auto& b : statics) world->removeRigidBody(b.get());
+  }
+
+  btCollisionShape* keep(btCollisionShape* s) {
+    s->setMargin(kMargin_m);
+    shapes.emplace_back(s);
+    return s;
+  }
+
+  btRigidBody* addStatic(btCollisionShape* shape, const Eigen::Isometry3d& T, double friction) {
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+    info.m_startWorldTransform = bt(T);
+    info.m_friction = friction;
+    auto* body = new btRigidBody(info);
+    statics.emplace_back(body);
+    world->addRigidBody(body, kGroupStatic, kGroupBlock | kGroupArm);
+    return body;
+  }
+
+  void addVisual(int body, const Eigen::Isometry3d& T, const MeshSpec& mesh, const Material& m, int id) {
+    VisualPart v;
+    v.body = body;
+    v.T_body_part = T;
+    v.mesh = mesh;
+    v.material = m;
+    v.object_id = id;
+    visuals.push_back(v);
+  }
+
+  static MeshSpec boxMesh(const Eigen::Vector3d& half) {
+    MeshSpec m;
+    m.kind = MeshSpec::Kind::kBox;
+    m.half_extents_m = half;
+    return m;
+  }
+
+  void buildTable() {
+    const TableSpec& t = scene.table;
+    const Eigen::Vector3d half(t.size_m.x() / 2, t.size_m.y() / 2, t.thickness_m / 2);
+    const Eigen::Isometry3d T = translation(t.center_m.x(), t.center_m.y(), -t.thickness_m / 2);
+    addStatic(keep(new btBoxShape(bt(half))), T, t.friction);
+    addVisual(0, T, boxMesh(half), t.material, kTableId);
+  }
+
+  void buildBox() {
+    const BoxSpec& b = scene.box;
+    T_base_box = translation(b.center_m.x(), b.center_m.y(), 0) * Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ());
+    auto* compound = new btCompoundShape();
+    shapes.emplace_back(compound);
+    const double sx = b.outer_size_m.x() / 2, sy = b.outer_size_m.y() / 2, h = b.outer_size_m.z();
+    const double w = b.wall_thickness_m, lid = b.lid_thickness_m;
+    auto addBox = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& centre) {
+      btCollisionShape* s = keep(new btBoxShape(bt(half)));
+      const Eigen::Isometry3d T = translation(centre.x(), centre.y(), centre.z());
+      compound->addChildShape(bt(T), s);
+      addVisual(0, T_base_box * T, boxMesh(half), b.material, kBoxId);
+    };
+    addBox({sx, sy, w / 2}, {0, 0, w / 2});                           // floor
+    addBox({sx, w / 2, (h - lid) / 2}, {0, -sy + w / 2, (h - lid) / 2});  // walls
+    addBox({sx, w / 2, (h - lid) / 2}, {0, sy - w / 2, (h - lid) / 2});
+    addBox({w / 2, sy - w, (h - lid) / 2}, {-sx + w / 2, 0, (h - lid) / 2});
+    addBox({w / 2, sy - w, (h - lid) / 2}, {sx - w / 2, 0, (h - lid) / 2});
+    // Lid: one cell per hole along x, split half-way between neighbouring holes; each cell is
+    // tiled by convex pieces around its hole.
+    std::vector<int> order(b.holes.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int l, int r) { return b.holes[l].center_m.x() < b.holes[r].center_m.x(); });
+    hole_outlines.resize(b.holes.size());
+    double x_lo = -sx;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const HoleSpec& hole = b.holes[order[k]];
+      const double x_hi = k + 1 < order.size() ? 0.5 * (hole.center_m.x() + b.holes[order[k + 1]].center_m.x()) : sx;
+      Polygon2 outline = shapeOutline(hole.shape, hole.size_m, hole.clearance_m);
+      for (auto& v : outline) v = Eigen::Rotation2Dd(hole.yaw_rad) * v + hole.center_m;
+      hole_outlines[order[k]] = outline;
+      std::vector<Polygon2> pieces;
+      try {
+        pieces = convexPiecesAroundHole({x_lo, -sy}, {x_hi, sy}, outline);
+      } catch (const std::invalid_argument&) {
+        throw SceneError(scene.source + ": box.holes: hole '" + hole.name + "' does not fit in its part of the lid");
+      }
+      for (const auto& piece : pieces) {
+        auto* hull = new btConvexHullShape();
+        for (const auto& v : piece) {
+          hull->addPoint(btVector3(v.x(), v.y(), h - lid), false);
+          hull->addPoint(btVector3(v.x(), v.y(), h), false);
+        }
+        hull->recalcLocalAabb();
+        keep(hull);
+        compound->addChildShape(btTransform::getIdentity(), hull);
+        MeshSpec m;
+        m.kind = MeshSpec::Kind::kPrism;
+        m.polygon = piece;
+        m.z_min_m = h - lid;
+        m.z_max_m = h;
+        addVisual(0, T_base_box, m, b.material, kBoxId);
+      }
+      x_lo = x_hi;
+    }
+    addStatic(compound, T_base_box, b.friction);
+  }
+
+  btCollisionShape* blockShape(const BlockSpec& b, MeshSpec& mesh) {
+    const double hh = b.height_m / 2;
+    switch (b.shape) {
+      case ShapeKind::kSquare:
+        mesh = boxMesh({b.size_m / 2, b.size_m / 2, hh});
+        return keep(new btBoxShape(btVector3(b.size_m / 2, b.size_m / 2, hh)));
+      case ShapeKind::kCircle:
+        mesh.kind = MeshSpec::Kind::kCylinder;
+        mesh.radius_m = b.size_m / 2;
+        mesh.length_m = b.height_m;
+        return keep(new btCylinderShapeZ(btVector3(b.size_m / 2, b.size_m / 2, hh)));
+      case ShapeKind::kTriangle: {
+        // Hull vertices pulled in by the margin so the collision surface is the true prism.
+        const Polygon2 tri = shapeOutline(ShapeKind::kTriangle, b.size_m, -kMargin_m);
+        auto* hull = new btConvexHullShape();
+        for (const auto& v : tri) {
+          hull->addPoint(btVector3(v.x(), v.y(), -hh + kMargin_m), false);
+          hull->addPoint(btVector3(v.x(), v.y(), hh - kMargin_m), false);
+        }
+        hull->recalcLocalAabb();
+        mesh.kind = MeshSpec::Kind::kPrism;
+        mesh.polygon = shapeOutline(ShapeKind::kTriangle, b.size_m, 0.0);
+        mesh.z_min_m = -hh;
+        mesh.z_max_m = hh;
+        return keep(hull);
+      }
+    }
+    return nullptr;
+  }
+
+  void buildBlocks() {
+    const std::vector<Eigen::Isometry3d> poses = drawBlockPoses(scene, seed);
+    for (std::size_t i = 0; i < scene.blocks.size(); ++i) {
+      const BlockSpec& b = scene.blocks[i];
+      MeshSpec mesh;
+      btCollisionShape* shape = blockShape(b, mesh);
+      btVector3 inertia(0, 0, 0);
+      shape->calculateLocalInertia(b.mass_kg, inertia);
+      auto* ms = new btDefaultMotionState(bt(poses[i]));
+      motion_states.emplace_back(ms);
+      btRigidBody::btRigidBodyConstructionInfo info(b.mass_kg, ms, shape, inertia);
+      info.m_friction = b.friction;
+      info.m_rollingFriction = 0.0;
+      info.m_restitution = 0.0;
+      info.m_linearDamping = 0.05;
+      info.m_angularDamping = 0.05;
+      auto* body = new btRigidBody(info);
+      body->setActivationState(DISABLE_DEACTIVATION);  // sleeping would make results depend on history
+      blocks.emplace_back(body);
+      world->addRigidBody(body, kGroupBlock, kGroupStatic | kGroupBlock | kGroupArm);
+      addVisual(1 + static_cast<int>(i), Eigen::Isometry3d::Identity(), mesh, b.material, kFirstBlockId + static_cast<int>(i));
+    }
+  }
+
+  int armBody(int link) const { return 1 + static_cast<int>(blocks.size()) + link; }
+
+  void buildArm() {
+    Material arm_white;
+    arm_white.color = Eigen::Vector3d(0.92, 0.92, 0.92);
+    Material arm_dark;
+    arm_dark.color = Eigen::Vector3d(0.18, 0.18, 0.20);
+    const int n_links = 9;  // 7 joints + 2 fingers
+    arm = std::make_unique<btMultiBody>(n_links, 0.0, btVector3(0, 0, 0), true, false);
+    arm->setBaseWorldTransform(btTransform::getIdentity());
+    arm->setHasSelfCollision(false);
+    arm->setLinearDamping(0.0);
+    arm->setAngularDamping(0.0);
+
+    // Base: a static pedestal (visual only; it sits on the table).
+    {
+      Segment s{{0, 0, 0.0}, {0, 0, 0.14}, 0.07};
+      MeshSpec m;
+      m.kind = MeshSpec::Kind::kCylinder;
+      m.radius_m = s.radius;
+      m.length_m = 0.14;
+      addVisual(0, segmentFrame(s), m, arm_white, kRobotId);
+    }
+    std::vector<btCompoundShape*> link_shapes(n_links);
+    for (int i = 0; i < 7; ++i) {
+      auto* compound = new btCompoundShape();
+      shapes.emplace_back(compound);
+      for (const Segment& s : linkSegments(i)) {
+        const double len = (s.b - s.a).norm();
+        btCollisionShape* c = new btCapsuleShapeZ(s.radius, len);
+        shapes.emplace_back(c);
+        compound->addChildShape(bt(segmentFrame(s)), c);
+        MeshSpec m;
+        m.kind = MeshSpec::Kind::kCapsule;
+        m.radius_m = s.radius;
+        m.length_m = len;
+        addVisual(armBody(i), segmentFrame(s), m, i % 2 ? arm_dark : arm_white, kRobotId);
+      }
+      if (i == 6) {
+        const Eigen::Isometry3d T_hand = PandaModel::T_link7_hand() * translation(0, 0, kHandHalf_m.z());
+        btCollisionShape* hand = keep(new btBoxShape(bt(kHandHalf_m)));
+        compound->addChildShape(bt(T_hand), hand);
+        addVisual(armBody(6), T_hand, boxMesh(kHandHalf_m), arm_white, kRobotId);
+        // The wrist camera housing (visual only, so it never occludes its own view it is set
+        // back behind the lens).
+        const Eigen::Vector3d p_cam = scene.wrist_camera.p_tcp_cam_m;
+        const Eigen::Isometry3d T_cam = PandaModel::T_link7_tcp() * translation(p_cam.x() + 0.012, p_cam.y(), p_cam.z() - 0.015);
+        addVisual(armBody(6), T_cam, boxMesh({0.012, 0.045, 0.012}), arm_dark, kRobotId);
+      }
+      btVector3 inertia;
+      compound->calculateLocalInertia(kLinkMass_kg[i], inertia);
+      const Eigen::Isometry3d J = PandaModel::jointOrigin(i);
+      // Link COM at its DH frame origin: pivots and COMs coincide, which keeps the set-up exact.
+      arm->setupRevolute(i, kLinkMass_kg[i], inertia, i - 1, btq(J.linear().transpose()), btVector3(0, 0, 1),
+                         bt(Eigen::Vector3d(J.translation())), btVector3(0, 0, 0), true);
+      link_shapes[i] = compound;
+    }
+    const Eigen::Isometry3d T_hand = PandaModel::T_link7_hand();
+    for (int f = 0; f < 2; ++f) {
+      const double side = f == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d axis = T_hand.linear() * Eigen::Vector3d(0, side, 0);
+      const Eigen::Vector3d pivot = T_hand * Eigen::Vector3d(0, 0, kFingerBase_m);
+      auto* compound = new btCompoundShape();
+      shapes.emplace_back(compound);
+      Eigen::Isometry3d T_pad = Eigen::Isometry3d::Identity();
+      T_pad.linear() = T_hand.linear();
+      T_pad.translation() = axis * (kPadThickness_m / 2) + T_hand.linear() * Eigen::Vector3d(0, 0, kPadLength_m / 2);
+      const Eigen::Vector3d half(kPadDepth_m / 2, kPadThickness_m / 2, kPadLength_m / 2);
+      btCollisionShape* pad = keep(new btBoxShape(bt(half)));
+      compound->addChildShape(bt(T_pad), pad);
+      addVisual(armBody(7 + f), T_pad, boxMesh(half), arm_dark, kRobotId);
+      const double mass = 0.05;
+      btVector3 inertia;
+      compound->calculateLocalInertia(mass, inertia);
+      arm->setupPrismatic(7 + f, mass, inertia, 6, btQuaternion::getIdentity(), bt(axis), bt(pivot),
+                          btVector3(0, 0, 0), true);
+      link_shapes[7 + f] = compound;
+    }
+    arm->finalizeMultiDof();
+    world->addMultiBody(arm.get());
+    for (int i = 0; i < n_links; ++i) {
+      auto* col = new btMultiBodyLinkCollider(arm.get(), i);
+      col->setCollisionShape(link_shapes[i]);
+      col->setFriction(i >= 7 ? gripper.pad_friction : 0.5);
+      colliders.emplace_back(col);
+      const bool outer = i >= 4;
+      world->addCollisionObject(col, kGroupArm, outer ? (kGroupStatic | kGroupBlock) : 0);
+      arm->getLink(i).m_collider = col;
+    }
+    for (int i = 0; i < 7; ++i) {
+      auto* m = new btMultiBodyJointMotor(arm.get(), i, 0, 0.0, PandaModel::kTauMax_Nm[i] * dt);
+      motors.emplace_back(m);
+      world->addMultiBodyConstraint(m);
+      auto* l = new btMultiBodyJointLimitConstraint(arm.get(), i, PandaModel::kQMin_rad[i], PandaModel::kQMax_rad[i]);
+      limits.emplace_back(l);
+      world->addMultiBodyConstraint(l);
+    }
+    for (int f = 0; f < 2; ++f) {
+      auto* m = new btMultiBodyJointMotor(arm.get(), 7 + f, 0, 0.0, gripper.force_N * dt);
+      motors.emplace_back(m);
+      world->addMultiBodyConstraint(m);
+      auto* l = new btMultiBodyJointLimitConstraint(arm.get(), 7 + f, 0.0, gripper.max_width_m / 2);
+      limits.emplace_back(l);
+      world->addMultiBodyConstraint(l);
+    }
+    resetArm(PandaModel::readyPose());
+    applyGripperMotors();
+  }
+
+  void refreshArmTransforms() {
+    btAlignedObjectArray<btQuaternion> q;
+    btAlignedObjectArray<btVector3> m;
+    arm->forwardKinematics(q, m);
+    arm->updateCollisionObjectWorldTransforms(q, m);
+  }
+
+  void resetArm(const JointVector& q) {
+    for (int i = 0; i < 7; ++i) {
+      arm->setJointPos(i, q[i]);
+      arm->setJointVel(i, 0.0);
+    }
+    const double open = close_cmd ? 0.0 : gripper.max_width_m / 2;
+    for (int f = 0; f < 2; ++f) {
+      arm->setJointPos(7 + f, open);
+      arm->setJointVel(7 + f, 0.0);
+    }
+    setJointTargets(q, JointVector::Zero());
+    refreshArmTransforms();
+  }
+
+  void setJointTargets(const JointVector& q, const JointVector& qd) {
+    for (int i = 0; i < 7; ++i) {
+      // Stiff position servo with velocity feed-forward, torque-limited like the real joints.
+      motors[i]->setPositionTarget(q[i], 0.4);
+      motors[i]->setVelocityTarget(qd[i], 1.0);
+    }
+  }
+
+  void applyGripperMotors() {
+    const bool closing = close_cmd && !fault_open;
+    for (int f = 0; f < 2; ++f) {
+      // Velocity control at the force limit: the fingers stop on contact and squeeze with force_N.
+      motors[7 + f]->setVelocityTarget(closing ? -gripper.speed_mps : gripper.speed_mps, 1.0);
+      motors[7 + f]->setPositionTarget(0.0, 0.0);
+    }
+  }
+
+  double width() const { return arm->getJointPos(7) + arm->getJointPos(8); }
+
+  void updateFault(double t) {
+    if (!close_cmd || fault_open) return;
+    if (fault_time < 0 && close_start_time >= 0 && t - close_start_time > 0.25 && width() > 0.004 && fault_rng) {
+      // A block is held: decide once per grasp whether (and when) the gripper lets go.
+      close_start_time = -1;
+      if (fault_rng->bernoulli(fault.probability))
+        fault_time = t + fault_rng->uniform(fault.min_delay_s, fault.max_delay_s);
+    }
+    if (fault_time >= 0 && t >= fault_time) {
+      fault_open = true;
+      fault_time = -1;
+      ++faults;
+      applyGripperMotors();
+    }
+  }
+
+  void updateStatus() {
+    const BoxSpec& b = scene.box;
+    const Eigen::Isometry3d T_box_base = T_base_box.inverse();
+    const double lid_mid = b.outer_size_m.z() - b.lid_thickness_m / 2;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const Eigen::Vector3d p = T_box_base * eig(blocks[i]->getWorldTransform().getOrigin());
+      BlockStatus& s = status[i];
+      if (previous_z[i] >= lid_mid && p.z() < lid_mid) {
+        for (std::size_t h = 0; h < hole_outlines.size(); ++h)
+          if (polygonContains(hole_outlines[h], p.head<2>())) s.hole_passed = b.holes[h].name;
+      }
+      previous_z[i] = p.z();
+      const double ix = b.outer_size_m.x() / 2 - b.wall_thickness_m, iy = b.outer_size_m.y() / 2 - b.wall_thickness_m;
+      s.inside_box = std::abs(p.x()) < ix && std::abs(p.y()) < iy && p.z() < b.outer_size_m.z() - b.lid_thickness_m;
+      s.inserted = s.inside_box && s.hole_passed == scene.blocks[i].hole;
+      const Eigen::Vector3d pb = eig(blocks[i]->getWorldTransform().getOrigin());
+      const Eigen::Vector2d rel = pb.head<2>() - scene.table.center_m;
+      const bool over_table = std::abs(rel.x()) < scene.table.size_m.x() / 2 && std::abs(rel.y()) < scene.table.size_m.y() / 2;
+      s.fell_off_table = s.fell_off_table || pb.z() < -0.02 || (!over_table && pb.z() < 0.05);
+      s.resting_on_table = !s.inside_box && over_table && std::abs(pb.z() - 0) < 0.06 &&
+                           blocks[i]->getLinearVelocity().length() < 0.01;
+    }
+  }
+
+  void step() {
+    world->stepSimulation(dt, 0, dt);
+    ++steps;
+    const double t = steps * dt;
+    updateFault(t);
+    updateStatus();
+  }
+};
+
+World::World(const SceneSpec& scene, std::uint64_t seed, const GripperSpec& gripper)
+    : impl_(std::make_unique<Impl>(scene, seed, gripper)) {}
+World::~World() = default;
+
+const SceneSpec& World::scene() const { return impl_->scene; }
+std::uint64_t World::seed() const { return impl_->seed; }
+double World::timeStep() const { return impl_->dt; }
+double World::time() const { return impl_->steps * impl_->dt; }
+std::int64_t World::stepCount() const { return impl_->steps; }
+void World::step() { impl_->step(); }
+void World::stepFor(double seconds) {
+  const auto n = static_cast<std::int64_t>(std::llround(seconds / impl_->dt));
+  for (std::int64_t i = 0; i < n; ++i) impl_->step();
+}
+
+int World::blockCount() const { return static_cast<int>(impl_->blocks.size()); }
+Eigen::Isometry3d World::blockPose(int i) const { return eig(impl_->blocks.at(i)->getWorldTransform()); }
+Eigen::Vector3d World::blockLinearVelocity(int i) const { return eig(impl_->blocks.at(i)->getLinearVelocity()); }
+void World::placeBlock(int i, const Eigen::Isometry3d& T) {
+  btRigidBody* b = impl_->blocks.at(i).get();
+  b->setWorldTransform(bt(T));
+  b->getMotionState()->setWorldTransform(bt(T));
+  b->setLinearVelocity(btVector3(0, 0, 0));
+  b->setAngularVelocity(btVector3(0, 0, 0));
+  b->clearForces();
+  impl_->previous_z[i] = (impl_->T_base_box.inverse() * T.translation()).z();
+  impl_->status[i] = BlockStatus{};
+}
+BlockStatus World::blockStatus(int i) const { return impl_->status.at(i); }
+Eigen::Isometry3d World::holePose(int h) const {
+  const HoleSpec& hole = impl_->scene.box.holes.at(h);
+  return impl_->T_base_box * translation(hole.center_m.x(), hole.center_m.y(), impl_->scene.box.outer_size_m.z()) *
+         Eigen::AngleAxisd(hole.yaw_rad, Eigen::Vector3d::UnitZ());
+}
+double World::lidTopZ() const { return impl_->scene.box.outer_size_m.z(); }
+
+JointVector World::jointPositions() const {
+  JointVector q;
+  for (int i = 0; i < 7; ++i) q[i] = impl_->arm->getJointPos(i);
+  return q;
+}
+JointVector World::jointVelocities() const {
+  JointVector qd;
+  for (int i = 0; i < 7; ++i) qd[i] = impl_->arm->getJointVel(i);
+  return qd;
+}
+void World::resetArm(const JointVector& q) { impl_->resetArm(q); }
+void World::setJointTargets(const JointVector& q, const JointVector& qd) { impl_->setJointTargets(q, qd); }
+Eigen::Isometry3d World::T_base_tcp() const { return PandaModel::forwardTcp(jointPositions()); }
+Eigen::Isometry3d World::linkPoseFromPhysics(int link) const {
+  return eig(impl_->arm->getLink(link).m_collider->getWorldTransform());
+}
+
+void World::commandGripper(bool close) {
+  if (close && !impl_->close_cmd) impl_->close_start_time = time();
+  if (!close) {
+    impl_->fault_time = -1;
+    impl_->fault_open = false;
+  }
+  impl_->close_cmd = close;
+  impl_->applyGripperMotors();
+}
+bool World::gripperClosedCommand() const { return impl_->close_cmd; }
+double World::gripperWidth() const { return impl_->width(); }
+bool World::gripperMoving() const {
+  return std::abs(impl_->arm->getJointVel(7)) + std::abs(impl_->arm->getJointVel(8)) > 2e-3;
+}
+void World::setFault(const FaultSpec& f) {
+  if (!(f.probability >= 0 && f.probability <= 1)) throw std::invalid_argument("fault probability must be in [0, 1]");
+  if (!(f.min_delay_s >= 0 && f.max_delay_s >= f.min_delay_s)) throw std::invalid_argument("fault delays must satisfy 0 <= min <= max");
+  impl_->fault = f;
+  impl_->fault_rng = std::make_unique<Rng>(f.seed);
+}
+int World::faultsFired() const { return impl_->faults; }
+
+const std::vector<VisualPart>& World::visualParts() const { return impl_->visuals; }
+std::vector<Eigen::Isometry3d> World::bodyPoses() const {
+  std::vector<Eigen::Isometry3d> poses;
+  poses.push_back(Eigen::Isometry3d::Identity());
+  for (const auto& b : impl_->blocks) poses.push_back(eig(b->getWorldTransform()));
+  for (int i = 0; i < 9; ++i) poses.push_back(eig(impl_->arm->getLink(i).m_collider->getWorldTransform()));
+  return poses;
+}
+std::vector<double> World::stateVector() const {
+  std::vector<double> v;
+  for (const auto& T : bodyPoses()) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) v.push_back(T.matrix()(r, c));
+  }
+  for (int i = 0; i < 9; ++i) v.push_back(impl_->arm->getJointPos(i));
+  return v;
+}
+
+}  // namespace servotree::sim

@@ -1,0 +1,3 @@
+servotree_add_test(test_sim
+  SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp
+  LIBS servotree_sim)
