@@ -4,7 +4,11 @@ find_package(nlohmann_json 3 REQUIRED)
 servotree_add_test(servo_tests
   SOURCES
     support/temp_dir.cpp
+    support/synthetic_scene.cpp
     test_demo_store.cpp
     test_demo_set.cpp
+    test_flow.cpp
+    test_geometry.cpp
+    test_rigid_fit.cpp
   LIBS servotree::servo nlohmann_json::nlohmann_json)
 target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

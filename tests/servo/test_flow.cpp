@@ -1,0 +1,132 @@
+// Optical flow: backends by name and parameters, accuracy on a rendered pair with known motion,
+// forward-backward consistency.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "servotree/servo/flow.hpp"
+#include "servotree/servo/flow_consistency.hpp"
+#include "support/synthetic_scene.hpp"
+
+namespace servotree::servo {
+namespace {
+
+using namespace testing;
+
+std::string errorOf(const std::string& spec) {
+  try {
+    makeOpticalFlow(spec);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ServoFlowSpec, ParsesNameAndParameters) {
+  const FlowSpec spec = parseFlowSpec("dis: preset=medium, finest_scale=1");
+  EXPECT_EQ(spec.backend, "dis");
+  EXPECT_EQ(spec.params.at("preset"), "medium");
+  EXPECT_EQ(spec.params.at("finest_scale"), "1");
+  EXPECT_EQ(spec.toString(), "dis:finest_scale=1,preset=medium");
+  EXPECT_EQ(parseFlowSpec("farneback").params.size(), 0u);
+  EXPECT_THROW(parseFlowSpec(":preset=fast"), std::invalid_argument);
+  EXPECT_THROW(parseFlowSpec("dis:preset"), std::invalid_argument);
+  EXPECT_THROW(parseFlowSpec("dis:preset=fast,preset=medium"), std::invalid_argument);
+}
+
+TEST(ServoFlowSpec, BadBackendsAndParametersAreExplained) {
+  EXPECT_EQ(errorOf("lucas"), "unknown optical flow backend 'lucas' (known: dis, farneback, deepflow, dualtvl1, rlof)");
+  EXPECT_NE(errorOf("dis:speed=2").find("unknown parameter 'speed' (known: preset, finest_scale"), std::string::npos);
+  EXPECT_EQ(errorOf("dis:preset=slow"), "flow backend 'dis': parameter 'preset': 'slow' is not one of ultrafast, fast, medium");
+  EXPECT_EQ(errorOf("farneback:levels=x"), "flow backend 'farneback': parameter 'levels': 'x' is not an integer");
+  EXPECT_EQ(errorOf("farneback:pyr_scale=2"), "flow backend 'farneback': parameter 'pyr_scale': 2 is out of range [0.1, 0.9]");
+  EXPECT_EQ(errorOf("deepflow:alpha=1"), "flow backend 'deepflow': unknown parameter 'alpha' (known: none)");
+  EXPECT_EQ(errorOf("dis:preset=ultrafast"), "no error");
+}
+
+TEST(ServoFlow, RejectsMismatchedInputs) {
+  auto flow = makeOpticalFlow("dis");
+  const cv::Mat a(32, 32, CV_8UC1, cv::Scalar(0)), b(16, 32, CV_8UC1, cv::Scalar(0));
+  EXPECT_THROW(flow->compute(a, b), std::invalid_argument);
+  EXPECT_THROW(flow->compute(a, cv::Mat(32, 32, CV_32FC1)), std::invalid_argument);
+  EXPECT_THROW(flow->compute(cv::Mat(), a), std::invalid_argument);
+}
+
+// Median end-point error against the ground truth, over pixels with ground truth.
+double medianEndpointError(const cv::Mat& flow, const cv::Mat& truth) {
+  std::vector<double> errors;
+  for (int v = 4; v < flow.rows - 4; ++v)
+    for (int u = 4; u < flow.cols - 4; ++u) {
+      const cv::Vec2f t = truth.at<cv::Vec2f>(v, u);
+      if (std::isnan(t[0])) continue;
+      const cv::Vec2f f = flow.at<cv::Vec2f>(v, u);
+      errors.push_back(std::hypot(f[0] - t[0], f[1] - t[1]));
+    }
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  return errors[errors.size() / 2];
+}
+
+TEST(ServoFlow, EveryBackendRecoversKnownMotionOnRenderedPair) {
+  const CameraIntrinsics K = defaultIntrinsics(96, 96);
+  const Scene scene = blockScene(true, false);
+  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
+  const RenderedView b = render(scene, K, cameraLookingDown(0.004, -0.003, 0.25, 0.03));
+  const cv::Mat truth = groundTruthFlow(a, b);
+  for (const std::string& name : flowBackendNames()) {
+    SCOPED_TRACE(name);
+    auto flow = makeOpticalFlow(name);
+    const cv::Mat f = flow->compute(a.view.rgb, b.view.rgb);
+    ASSERT_EQ(f.type(), CV_32FC2);
+    ASSERT_EQ(f.size(), a.view.rgb.size());
+    // The motion is 1-2 px; zero flow would be off by that much.
+    EXPECT_LT(medianEndpointError(f, truth), 0.35);
+  }
+}
+
+TEST(ServoFlow, FlowIsSubPixel) {
+  const CameraIntrinsics K = defaultIntrinsics(96, 96);
+  const Scene scene = blockScene(true, false);
+  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
+  const RenderedView b = render(scene, K, cameraLookingDown(0.0007, 0.0, 0.25));  // about 0.23 px
+  const cv::Mat f = makeOpticalFlow("dis:preset=medium")->compute(a.view.rgb, b.view.rgb);
+  const cv::Scalar mean = cv::mean(f(cv::Rect(20, 20, 56, 56)));
+  EXPECT_GT(std::abs(mean[0]), 0.1);
+  EXPECT_LT(std::abs(mean[0]), 0.4);
+}
+
+TEST(ServoFlowConsistency, MarksInconsistentAndLeavingPixels) {
+  cv::Mat forward(20, 30, CV_32FC2, cv::Scalar(5.0f, 0.0f));
+  cv::Mat backward(20, 30, CV_32FC2, cv::Scalar(-5.0f, 0.0f));
+  backward(cv::Rect(15, 5, 5, 5)) = cv::Scalar(3.0f, 2.0f);  // an occluder in the live image
+  const cv::Mat mask = flowConsistencyMask(forward, backward);
+  EXPECT_EQ(mask.at<std::uint8_t>(2, 3), 255);
+  EXPECT_EQ(mask.at<std::uint8_t>(7, 12), 0);    // lands at (17, 7), in the occluder
+  EXPECT_EQ(mask.at<std::uint8_t>(7, 24), 255);  // lands at 29 = last column
+  EXPECT_EQ(mask.at<std::uint8_t>(7, 25), 0);    // leaves the image
+  EXPECT_THROW(flowConsistencyMask(forward, cv::Mat(20, 30, CV_32FC1)), std::invalid_argument);
+}
+
+TEST(ServoFlowConsistency, RenderedOcclusionIsFlagged) {
+  // The block hides a strip of table in the second view; flow there cannot be consistent.
+  const CameraIntrinsics K = defaultIntrinsics(96, 96);
+  const Scene scene = blockScene(true, false);
+  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
+  const RenderedView b = render(scene, K, cameraLookingDown(0.006, 0.0, 0.25));
+  auto flow = makeOpticalFlow("dis:preset=medium");
+  const cv::Mat forward = flow->compute(a.view.rgb, b.view.rgb);
+  const cv::Mat backward = flow->compute(b.view.rgb, a.view.rgb);
+  const cv::Mat mask = flowConsistencyMask(forward, backward);
+  const cv::Mat truth = groundTruthFlow(a, b);
+  int visible = 0, visible_ok = 0;
+  for (int v = 8; v < 88; ++v)
+    for (int u = 8; u < 80; ++u)
+      if (!std::isnan(truth.at<cv::Vec2f>(v, u)[0])) {
+        ++visible;
+        visible_ok += mask.at<std::uint8_t>(v, u) == 255;
+      }
+  EXPECT_GT(visible_ok, 0.9 * visible);  // most visible pixels pass
+  EXPECT_LT(cv::countNonZero(mask), mask.total());
+}
+
+}  // namespace
+}  // namespace servotree::servo
