@@ -10,5 +10,6 @@ servotree_add_test(servo_tests
     test_flow.cpp
     test_geometry.cpp
     test_rigid_fit.cpp
+    test_servo_controller.cpp
   LIBS servotree::servo nlohmann_json::nlohmann_json)
 target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

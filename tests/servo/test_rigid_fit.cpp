@@ -172,8 +172,11 @@ TEST_F(ServoRenderedFit, GroundTruthFlowRecoversCameraMotion) {
 }
 
 TEST_F(ServoRenderedFit, DisFlowRecoversCameraMotion) {
+  // The whole static scene moves rigidly with the camera, so every pixel is a correspondence;
+  // on the block alone DIS's smoothing towards the table's flow biases the tilt by ~0.15 deg.
   const cv::Mat flow = makeOpticalFlow("dis:preset=medium")->compute(demo_.view.rgb, live_.view.rgb);
-  const Correspondences c = findCorrespondences(demo_.view, demo_.mask(1), live_.view, flow);
+  const cv::Mat everything(demo_.view.rgb.size(), CV_8UC1, cv::Scalar(255));
+  const Correspondences c = findCorrespondences(demo_.view, everything, live_.view, flow);
   const FitResult r = fitRigidRansac(c.points_demo_cam, c.points_live_cam);
   ASSERT_TRUE(r) << r.message;
   EXPECT_GT(r.fit->inlier_ratio, 0.5);

@@ -1,21 +1,38 @@
 #include "support/synthetic_scene.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace servotree::servo::testing {
 
 namespace {
 
-// Smooth, non-periodic-looking texture in [0, 1]: a sum of incommensurate sinusoids, rich enough
-// for optical flow at wavelengths of 1-6 cm.
+// Lattice value noise: a hashed random value per integer lattice point, smoothly interpolated.
+double latticeValue(long i, long j, std::uint32_t salt) {
+  std::uint32_t h = static_cast<std::uint32_t>(i) * 73856093u ^ static_cast<std::uint32_t>(j) * 19349663u ^ salt * 83492791u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return (h & 0xffffu) / 65535.0;
+}
+
+double valueNoise(double x, double y, std::uint32_t salt) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const long i = static_cast<long>(fx), j = static_cast<long>(fy);
+  const double a = x - fx, b = y - fy;
+  const double sa = a * a * (3 - 2 * a), sb = b * b * (3 - 2 * b);
+  const double v00 = latticeValue(i, j, salt), v10 = latticeValue(i + 1, j, salt);
+  const double v01 = latticeValue(i, j + 1, salt), v11 = latticeValue(i + 1, j + 1, salt);
+  return (1 - sa) * (1 - sb) * v00 + sa * (1 - sb) * v10 + (1 - sa) * sb * v01 + sa * sb * v11;
+}
+
+// Non-periodic texture in [0, 1] with structure at 1-4 cm (x, y in metres), so that optical
+// flow has something to lock on to and no shift of the texture looks like another.
 double texture(double x, double y, double phase) {
-  double t = 0.0;
-  t += std::sin(173.0 * x + 61.0 * y + phase);
-  t += std::sin(-47.0 * x + 211.0 * y + 1.3 + phase);
-  t += std::sin(389.0 * x - 257.0 * y + 2.1);
-  t += std::sin(97.0 * x + 131.0 * y + 0.7) * std::sin(301.0 * y - 29.0 * x);
-  return 0.5 + t / 8.0;
+  const std::uint32_t salt = static_cast<std::uint32_t>(std::lround(phase * 1000.0));
+  return 0.5 * valueNoise(x / 0.04, y / 0.04, salt) + 0.3 * valueNoise(x / 0.02, y / 0.02, salt + 1) +
+         0.2 * valueNoise(x / 0.01, y / 0.01, salt + 2);
 }
 
 struct Hit {

@@ -1,0 +1,86 @@
+// FlowControl servoing to one demo keyframe: each step registers the live view against the
+// keyframe, turns the fitted motion into a TCP goal (limited to a maximum step) and decides
+// whether the keyframe is reached, with a step limit and threshold relaxation so it cannot stall.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "servotree/servo/demo_keyframe.hpp"
+#include "servotree/servo/flow.hpp"
+#include "servotree/servo/frame_match.hpp"
+#include "servotree/servo/observation.hpp"
+#include "servotree/servo/servo_loss.hpp"
+
+namespace servotree::servo {
+
+struct ServoParams {
+  MatchParams match;            // match.ransac.dof = XyzYaw: gripper-down mode (x, y, z, yaw)
+  LossWeights loss;
+  double gain = 1.0;            // fraction of the fitted correction commanded per step
+  double max_step_m = 0.02;     // largest TCP translation per step
+  double max_step_rad = 0.175;  // largest TCP rotation per step (10 degrees)
+  // A fit is poor (a failed step, never "converged") below this inlier ratio, above this mean
+  // residual, or when its inliers' colours differ by more than max_mean_colour_error on average
+  // (RGB L2, 0..441): geometry alone can align the demo's object with whatever surface the flow
+  // found (a table where the block was), colour tells them apart. 0 disables the colour check.
+  double min_inlier_ratio = 0.25;
+  double max_mean_residual_m = 0.0015;
+  double max_mean_colour_error = 50.0;
+  int step_limit = 60;                 // steps per keyframe before giving up
+  int relax_after_steps = 20;          // steps at the keyframe's own threshold
+  double relax_factor_per_step = 1.05; // then the threshold grows by this per step
+  double max_threshold = 1.0;          // up to this
+  int max_consecutive_fit_failures = 5;
+
+  ServoParams() { match.ransac.dof = FitDof::XyzYaw; }
+};
+
+enum class ServoStatus {
+  Moving,     // goal given, keyframe not reached yet
+  Converged,  // loss below the (possibly relaxed) threshold on a good fit
+  FitFailed,  // no usable fit this step (reason given); no goal, hold still and observe again
+  Failed,     // gave up: step limit or too many failed fits in a row (reason given)
+};
+const char* toString(ServoStatus status);
+
+struct ServoStep {
+  ServoStatus status = ServoStatus::FitFailed;
+  std::optional<Eigen::Isometry3d> T_base_tcp_goal;  // Moving / Converged: where to move the TCP
+  Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  // fitted A (unlimited)
+  std::optional<double> loss;   // of the fitted correction, when there is a fit
+  double threshold = 0.0;       // threshold in force this step
+  int step = 0;                 // 1 for the first step towards this keyframe
+  std::string reason;           // why FitFailed / Failed
+  FrameMatch match;             // flow, correspondences and fit, for diagnostics
+};
+
+class KeyframeServo {
+ public:
+  // Servo to `target`, reached when the loss falls below `threshold`. `flow` must outlive this.
+  KeyframeServo(DemoKeyframe target, double threshold, OpticalFlow& flow, ServoParams params = {});
+
+  // One control step. After Converged or Failed, further calls keep returning the same status
+  // until reset().
+  ServoStep step(const Observation& live);
+  void reset();
+
+  const DemoKeyframe& target() const { return target_; }
+  double baseThreshold() const { return threshold_; }
+  // Threshold in force at step number `step` (1-based), after relaxation.
+  double thresholdAt(int step) const;
+
+ private:
+  DemoKeyframe target_;
+  double threshold_;
+  OpticalFlow* flow_;
+  ServoParams params_;
+  int steps_ = 0;
+  int consecutive_fit_failures_ = 0;
+  std::optional<ServoStatus> finished_;
+  std::string finished_reason_;
+};
+
+}  // namespace servotree::servo

@@ -1,0 +1,123 @@
+#include "servotree/servo/servo_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "servotree/servo/step_limit.hpp"
+
+namespace servotree::servo {
+
+const char* toString(ServoStatus status) {
+  switch (status) {
+    case ServoStatus::Moving: return "moving";
+    case ServoStatus::Converged: return "converged";
+    case ServoStatus::FitFailed: return "fit failed";
+    case ServoStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+KeyframeServo::KeyframeServo(DemoKeyframe target, double threshold, OpticalFlow& flow, ServoParams params)
+    : target_(std::move(target)), threshold_(threshold), flow_(&flow), params_(std::move(params)) {
+  if (!(threshold > 0.0)) throw std::invalid_argument("KeyframeServo: threshold must be positive");
+  if (!(params_.gain > 0.0 && params_.gain <= 1.0)) throw std::invalid_argument("KeyframeServo: gain must be in (0, 1]");
+  if (!(params_.max_step_m > 0.0 && params_.max_step_rad > 0.0))
+    throw std::invalid_argument("KeyframeServo: max_step_m and max_step_rad must be positive");
+  if (params_.step_limit < 1) throw std::invalid_argument("KeyframeServo: step_limit must be >= 1");
+  if (params_.relax_factor_per_step < 1.0)
+    throw std::invalid_argument("KeyframeServo: relax_factor_per_step must be >= 1");
+}
+
+void KeyframeServo::reset() {
+  steps_ = 0;
+  consecutive_fit_failures_ = 0;
+  finished_.reset();
+  finished_reason_.clear();
+}
+
+double KeyframeServo::thresholdAt(int step) const {
+  const int relaxed_steps = std::max(0, step - params_.relax_after_steps);
+  const double relaxed = threshold_ * std::pow(params_.relax_factor_per_step, relaxed_steps);
+  return std::max(threshold_, std::min(params_.max_threshold, relaxed));
+}
+
+ServoStep KeyframeServo::step(const Observation& live) {
+  ServoStep out;
+  if (finished_) {
+    out.status = *finished_;
+    out.reason = finished_reason_;
+    out.step = steps_;
+    out.threshold = thresholdAt(steps_);
+    return out;
+  }
+  out.step = ++steps_;
+  out.threshold = thresholdAt(steps_);
+  out.match = matchFrame(target_, live, *flow_, params_.match);
+
+  const auto finish = [&](ServoStatus status, const std::string& reason) {
+    finished_ = status;
+    finished_reason_ = reason;
+    out.status = status;
+    out.reason = reason;
+    out.T_base_tcp_goal.reset();
+  };
+
+  std::string problem;
+  const FitResult& fit = out.match.fit;
+  if (!fit) {
+    problem = std::string("no fit (") + toString(fit.reason) + "): " + fit.message;
+  } else {
+    out.correction = fit.fit->T_dst_src;
+    out.loss = servoLoss(out.correction, params_.loss);
+    std::ostringstream poor;
+    if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
+      poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;
+    else if (fit.fit->mean_residual_m > params_.max_mean_residual_m)
+      poor << "poor fit: mean residual " << fit.fit->mean_residual_m * 1000.0 << " mm above "
+           << params_.max_mean_residual_m * 1000.0 << " mm";
+    else if (params_.max_mean_colour_error > 0.0) {
+      const double colour_error = *meanInlierColourError(out.match);
+      if (colour_error > params_.max_mean_colour_error)
+        poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
+    }
+    problem = poor.str();
+  }
+  if (!problem.empty()) {
+    ++consecutive_fit_failures_;
+    out.status = ServoStatus::FitFailed;
+    out.reason = target_.label + ": " + problem;
+    if (consecutive_fit_failures_ >= params_.max_consecutive_fit_failures)
+      finish(ServoStatus::Failed, target_.label + ": " + std::to_string(consecutive_fit_failures_) +
+                                      " failed fits in a row, last: " + problem);
+    else if (steps_ >= params_.step_limit)
+      finish(ServoStatus::Failed, target_.label + ": step limit of " + std::to_string(params_.step_limit) +
+                                      " reached, last: " + problem);
+    return out;
+  }
+  consecutive_fit_failures_ = 0;
+
+  // The commanded move is a limited fraction of the correction along the same screw motion.
+  Eigen::Isometry3d move = out.correction;
+  if (params_.gain < 1.0) move = scaleMotion(move, params_.gain);
+  move = limitStep(move, params_.max_step_m, params_.max_step_rad);
+  out.T_base_tcp_goal = live.T_base_tcp * move;
+
+  if (*out.loss < out.threshold) {
+    finished_ = ServoStatus::Converged;
+    out.status = ServoStatus::Converged;
+    return out;
+  }
+  if (steps_ >= params_.step_limit) {
+    std::ostringstream reason;
+    reason << target_.label << ": step limit of " << params_.step_limit << " reached, loss " << *out.loss
+           << " above threshold " << out.threshold;
+    finish(ServoStatus::Failed, reason.str());
+    return out;
+  }
+  out.status = ServoStatus::Moving;
+  return out;
+}
+
+}  // namespace servotree::servo

@@ -1,0 +1,173 @@
+// FlowControl servoing to one keyframe, closed loop in the synthetic scene with a perfect robot:
+// convergence, maximum step, step limit, threshold relaxation, and failures that never claim
+// convergence.
+#include <gtest/gtest.h>
+
+#include "servotree/servo/servo_controller.hpp"
+#include "servotree/servo/servo_loss.hpp"
+#include "servotree/servo/step_limit.hpp"
+#include "support/pose_error.hpp"
+#include "support/servo_world.hpp"
+
+namespace servotree::servo {
+namespace {
+
+using namespace testing;
+
+TEST(ServoLoss, FollowsTheFlowControlFormula) {
+  const Eigen::Isometry3d A = Eigen::Translation3d(0.003, 0.004, -0.006) * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(yawOf(A), 0.01, 1e-12);
+  EXPECT_NEAR(servoLoss(A), 100 * 0.005 + 3 * 15 * 0.01 + 50 * 0.006 / 3, 1e-12);
+  EXPECT_EQ(servoLoss(Eigen::Isometry3d::Identity()), 0.0);
+}
+
+TEST(ServoStepLimit, ScalesTranslationAndRotationTogether) {
+  const Eigen::Isometry3d A = Eigen::Translation3d(0.08, 0.0, 0.0) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d s = limitStep(A, 0.02, 1.0);
+  EXPECT_NEAR(s.translation().norm(), 0.02, 1e-12);
+  EXPECT_NEAR(yawOf(s), 0.05, 1e-12);
+  const Eigen::Isometry3d r = limitStep(A, 1.0, 0.1);
+  EXPECT_NEAR(yawOf(r), 0.1, 1e-12);
+  EXPECT_NEAR(r.translation().norm(), 0.04, 1e-12);
+  EXPECT_TRUE(limitStep(A, 1.0, 1.0).matrix() == A.matrix());
+}
+
+class ServoClosedLoop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world_.scene = blockScene(true, false);
+    demo_pose_ = gripperDown(0.0, 0.0, 0.28, 0.2);
+    const RenderedView demo_view = world_.renderAt(demo_pose_);
+    demo_ = demoFromView(demo_view, 1, "yellow", world_.T_tcp_cam, demo_pose_);
+    flow_ = makeOpticalFlow("dis:preset=medium");
+  }
+
+  // Runs until Converged/Failed or max_steps; returns the last step.
+  ServoStep run(KeyframeServo& servo, int max_steps, int* steps_taken = nullptr) {
+    ServoStep s;
+    for (int i = 0; i < max_steps; ++i) {
+      s = servo.step(world_.observe());
+      if (steps_taken) *steps_taken = i + 1;
+      if (s.status == ServoStatus::Converged || s.status == ServoStatus::Failed) {
+        if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+        return s;
+      }
+      if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+    }
+    return s;
+  }
+
+  ServoWorld world_;
+  Eigen::Isometry3d demo_pose_;
+  Demonstration demo_;
+  std::unique_ptr<OpticalFlow> flow_;
+};
+
+TEST_F(ServoClosedLoop, ConvergesToTheDemoPoseFromADisplacedStart) {
+  world_.T_base_tcp = gripperDown(0.02, -0.015, 0.295, 0.2 + 10 * kDeg);
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  int steps = 0;
+  const ServoStep last = run(servo, 40, &steps);
+  ASSERT_EQ(last.status, ServoStatus::Converged) << last.reason;
+  EXPECT_LT(*last.loss, 0.25);
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
+  EXPECT_LT(rotationError_rad(world_.T_base_tcp, demo_pose_), 1.0 * kDeg);
+  EXPECT_LT(steps, 20);
+  // Once converged it stays converged until reset.
+  EXPECT_EQ(servo.step(world_.observe()).status, ServoStatus::Converged);
+}
+
+TEST_F(ServoClosedLoop, NeverCommandsMoreThanTheMaximumStep) {
+  world_.T_base_tcp = gripperDown(0.035, 0.02, 0.28, 0.2);
+  ServoParams params;
+  params.max_step_m = 0.01;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  for (int i = 0; i < 3; ++i) {
+    const ServoStep s = servo.step(world_.observe());
+    ASSERT_EQ(s.status, ServoStatus::Moving) << s.reason;
+    ASSERT_TRUE(s.T_base_tcp_goal);
+    EXPECT_LE(translationError_m(*s.T_base_tcp_goal, world_.T_base_tcp), 0.01 + 1e-9);
+    world_.T_base_tcp = *s.T_base_tcp_goal;
+  }
+}
+
+TEST_F(ServoClosedLoop, StepLimitEndsInFailureNotConvergence) {
+  world_.T_base_tcp = gripperDown(0.03, 0.02, 0.28, 0.2);
+  ServoParams params;
+  params.max_step_m = 0.002;
+  params.step_limit = 3;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  const ServoStep last = run(servo, 10);
+  EXPECT_EQ(last.status, ServoStatus::Failed);
+  EXPECT_NE(last.reason.find("step limit of 3 reached"), std::string::npos) << last.reason;
+  EXPECT_EQ(servo.step(world_.observe()).status, ServoStatus::Failed);
+  servo.reset();
+  EXPECT_NE(servo.step(world_.observe()).status, ServoStatus::Failed);
+}
+
+TEST_F(ServoClosedLoop, ThresholdRelaxesAfterSomeStepsUpToTheCap) {
+  ServoParams params;
+  params.relax_after_steps = 10;
+  params.relax_factor_per_step = 1.1;
+  params.max_threshold = 0.5;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  EXPECT_DOUBLE_EQ(servo.thresholdAt(1), 0.25);
+  EXPECT_DOUBLE_EQ(servo.thresholdAt(10), 0.25);
+  EXPECT_NEAR(servo.thresholdAt(12), 0.25 * 1.21, 1e-12);
+  EXPECT_DOUBLE_EQ(servo.thresholdAt(100), 0.5);
+}
+
+TEST_F(ServoClosedLoop, MissingObjectNeverConverges) {
+  // Flow always finds something; with the block gone it must still not claim the keyframe.
+  world_.scene = blockScene(false, false);
+  world_.scene.texture_phase = 1.0;
+  world_.T_base_tcp = demo_pose_;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  for (int i = 0; i < 10; ++i) {
+    const ServoStep s = servo.step(world_.observe());
+    ASSERT_NE(s.status, ServoStatus::Converged) << "step " << i;
+    if (s.status == ServoStatus::Failed) break;
+    if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+  }
+}
+
+TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {
+  world_.T_base_tcp = demo_pose_;
+  Observation live = world_.observe();
+  cv::RNG rng(7);
+  rng.fill(live.rgb, cv::RNG::UNIFORM, 0, 256);  // no structure: flow is noise
+  ServoParams params;
+  params.max_consecutive_fit_failures = 3;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  for (int i = 0; i < 2; ++i) {
+    const ServoStep s = servo.step(live);
+    EXPECT_EQ(s.status, ServoStatus::FitFailed);
+    EXPECT_FALSE(s.T_base_tcp_goal);
+    EXPECT_NE(s.reason.find("demo 'yellow' frame 0: "), std::string::npos) << s.reason;
+  }
+  const ServoStep s = servo.step(live);
+  EXPECT_EQ(s.status, ServoStatus::Failed);
+  EXPECT_NE(s.reason.find("3 failed fits in a row"), std::string::npos) << s.reason;
+}
+
+TEST_F(ServoClosedLoop, NoDepthMeansNoFitRatherThanIdentity) {
+  world_.T_base_tcp = demo_pose_;
+  Observation live = world_.observe();
+  live.depth_m.setTo(0.0f);
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  const ServoStep s = servo.step(live);
+  EXPECT_EQ(s.status, ServoStatus::FitFailed);
+  EXPECT_NE(s.reason.find("too few points"), std::string::npos) << s.reason;
+  EXPECT_FALSE(s.loss);
+}
+
+TEST_F(ServoClosedLoop, WrongLiveImageSizeIsAnError) {
+  world_.T_base_tcp = demo_pose_;
+  Observation live = world_.observe();
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  live.intrinsics = defaultIntrinsics(64, 64);
+  EXPECT_THROW(servo.step(live), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace servotree::servo
