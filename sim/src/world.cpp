@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -105,8 +106,9 @@ struct World::Impl {
 
   std::unique_ptr<btMultiBody> arm;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // 7 arm joints, then 2 fingers
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // 7 arm joints, then the finger drive
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
 
   std::vector<VisualPart> visuals;
   Eigen::Isometry3d T_base_box = Eigen::Isometry3d::Identity();
@@ -127,7 +129,6 @@ struct World::Impl {
     world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, -scene.physics.gravity_mps2));
     world->getSolverInfo().m_numIterations = scene.physics.solver_iterations;
-    world->getSolverInfo().m_splitImpulse = 1;
     // Deterministic solver order: no randomised constraint order.
     world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
     visuals.reserve(256);
@@ -143,6 +144,7 @@ struct World::Impl {
   ~Impl() {
     for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
     for (auto& l : limits) world->removeMultiBodyConstraint(l.get());
+    if (finger_gear) world->removeMultiBodyConstraint(finger_gear.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     if (arm) world->removeMultiBody(arm.get());
     for (auto& b : blocks) world->removeRigidBody(b.get());
@@ -386,6 +388,12 @@ struct World::Impl {
       auto* col = new btMultiBodyLinkCollider(arm.get(), i);
       col->setCollisionShape(link_shapes[i]);
       col->setFriction(i >= 7 ? gripper.pad_friction : 0.5);
+      if (i >= 7) {
+        // Finger pads touch over a patch, which resists twisting; point contacts need Bullet's
+        // torsional (spinning) friction to model that: about (2/3) mu * patch radius.
+        col->setSpinningFriction(gripper.pad_torsion_m);
+        col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
       colliders.emplace_back(col);
       const bool outer = i >= 4;
       world->addCollisionObject(col, kGroupArm, outer ? (kGroupStatic | kGroupBlock) : 0);
@@ -399,14 +407,26 @@ struct World::Impl {
       limits.emplace_back(l);
       world->addMultiBodyConstraint(l);
     }
-    for (int f = 0; f < 2; ++f) {
-      auto* m = new btMultiBodyJointMotor(arm.get(), 7 + f, 0, 0.0, gripper.force_N * dt);
+    {
+      // One drive for the pair (finger 1 follows through the gear below), at the force limit.
+      auto* m = new btMultiBodyJointMotor(arm.get(), 7, 0, 0.0, gripper.force_N * dt);
       motors.emplace_back(m);
       world->addMultiBodyConstraint(m);
+    }
+    for (int f = 0; f < 2; ++f) {
       auto* l = new btMultiBodyJointLimitConstraint(arm.get(), 7 + f, 0.0, gripper.max_width_m / 2);
       limits.emplace_back(l);
       world->addMultiBodyConstraint(l);
     }
+    // The Panda hand's fingers are coupled mechanically: a gear constraint (ratio -1: equal
+    // opening speeds) makes the pair centre what it grasps instead of drifting sideways.
+    finger_gear = std::make_unique<btMultiBodyGearConstraint>(arm.get(), 7, arm.get(), 8, btVector3(0, 0, 0),
+                                                              btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                                                              btMatrix3x3::getIdentity());
+    finger_gear->setGearRatio(-1.0);
+    finger_gear->setMaxAppliedImpulse(10 * gripper.force_N * dt);
+    finger_gear->setErp(0.2);
+    world->addMultiBodyConstraint(finger_gear.get());
     resetArm(PandaModel::readyPose());
     applyGripperMotors();
   }
@@ -442,12 +462,11 @@ struct World::Impl {
 
   void applyGripperMotors() {
     const bool closing = close_cmd && !fault_open;
-    for (int f = 0; f < 2; ++f) {
-      // Velocity control at the force limit: the fingers stop on contact and squeeze with force_N.
-      motors[7 + f]->setVelocityTarget(closing ? -gripper.speed_mps : gripper.speed_mps, 1.0);
-      motors[7 + f]->setPositionTarget(0.0, 0.0);
-    }
+    // Velocity control at the force limit: the finger stops on contact and squeezes with force_N.
+    motors[7]->setVelocityTarget(closing ? -gripper.speed_mps : gripper.speed_mps, 1.0);
+    motors[7]->setPositionTarget(0.0, 0.0);
   }
+
 
   double width() const { return arm->getJointPos(7) + arm->getJointPos(8); }
 

@@ -39,6 +39,7 @@ struct GripperSpec {
   double force_N = 40.0;        ///< squeeze force of each finger when closing
   double speed_mps = 0.10;      ///< finger speed
   double pad_friction = 1.2;
+  double pad_torsion_m = 0.006;  ///< torsional friction length of a pad's contact patch
 };
 
 class World {

@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include "servotree/robot/pose.hpp"
+#include "servotree/sim/expert.hpp"
+#include "servotree/sim/sim_robot.hpp"
+#include "sim_test_util.hpp"
+
+using namespace servotree;
+using namespace servotree::sim;
+
+namespace {
+
+SimRobotOptions noRender() {
+  SimRobotOptions o;
+  o.render = false;
+  return o;
+}
+
+robot::MotionState runUntilDone(SimRobot& robot, int max_steps = 400) {
+  robot::MotionReport r;
+  for (int i = 0; i < max_steps; ++i) {
+    r = robot.advance();
+    if (r.state != robot::MotionState::kMoving && !r.gripper_moving) return r.state;
+  }
+  return r.state;
+}
+
+}  // namespace
+
+TEST(SimRobot, ReachesAGripperDownTargetWithinAMillimetre) {
+  World world(test::shippedScene("shape_sorting"), 1);
+  SimRobot robot(world, noRender());
+  const Eigen::Vector3d goal(0.45, -0.10, 0.20);
+  ASSERT_TRUE(robot.commandTcp(robot::TcpTarget::gripperDown(goal, 0.6)));
+  EXPECT_EQ(runUntilDone(robot), robot::MotionState::kReached);
+  const robot::Observation o = robot.observe();
+  EXPECT_LT((o.T_base_tcp.translation() - goal).norm(), 1e-3);
+  EXPECT_NEAR(robot::wrapAngle(robot::yawOfGripperDown(o.T_base_tcp) - 0.6), 0.0, 0.5 * M_PI / 180);
+  EXPECT_TRUE(o.rgb.empty());  // rendering off
+  EXPECT_GT(o.stamp_s, 0.0);
+}
+
+TEST(SimRobot, ArmMovesThroughSimulatedMotionNotJumps) {
+  World world(test::shippedScene("shape_sorting"), 1);
+  SimRobot robot(world, noRender());
+  ASSERT_TRUE(robot.commandTcp(robot::TcpTarget::gripperDown({0.55, 0.10, 0.25}, 0.0)));
+  JointVector previous = world.jointPositions();
+  for (int i = 0; i < 100; ++i) {
+    robot.advance();
+    const JointVector q = world.jointPositions();
+    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(q[j] - previous[j]), 1.2 * PandaModel::kQdMax_radps[j] * robot.controlPeriod());
+    previous = q;
+  }
+}
+
+TEST(SimRobot, RefusesTargetsOutsideTheWorkspaceAndUnreachableOnes) {
+  World world(test::shippedScene("shape_sorting"), 1);
+  SimRobot robot(world, noRender());
+  const JointVector before = world.jointPositions();
+  const robot::CommandResult below = robot.commandTcp(robot::TcpTarget::gripperDown({0.5, 0.0, -0.05}, 0.0));
+  EXPECT_FALSE(below);
+  EXPECT_EQ(below.error, "target z = -0.050 m is below the workspace minimum 0.000 m");
+  robot::Workspace wide;
+  wide.min_m = {-2, -2, -1};
+  wide.max_m = {2, 2, 2};
+  SimRobotOptions o = noRender();
+  o.workspace = wide;
+  SimRobot wide_robot(world, o);
+  const robot::CommandResult far = wide_robot.commandTcp(robot::TcpTarget::gripperDown({1.5, 0.0, 0.2}, 0.0));
+  EXPECT_FALSE(far);
+  EXPECT_NE(far.error.find("unreachable"), std::string::npos);
+  for (int i = 0; i < 5; ++i) robot.advance();
+  EXPECT_LT((world.jointPositions() - before).cwiseAbs().maxCoeff(), 1e-3);  // nothing moved
+}
+
+TEST(SimRobot, PushingIntoTheTableIsReportedBlocked) {
+  robot::Workspace ws;
+  ws.min_m.z() = -0.05;
+  World world(test::shippedScene("shape_sorting"), 1);
+  SimRobotOptions o = noRender();
+  o.workspace = ws;
+  SimRobot robot(world, o);
+  ASSERT_TRUE(robot.commandTcp(robot::TcpTarget::gripperDown({0.45, 0.15, -0.04}, 0.0)));
+  EXPECT_EQ(runUntilDone(robot, 600), robot::MotionState::kBlocked);
+  EXPECT_GT(world.T_base_tcp().translation().z(), -0.01);  // the fingertips stopped on the table
+}
+
+TEST(SimRobot, ClosedGripperHoldsABlockWhileLifting10cmAndMoving20cm) {
+  World world(test::shippedScene("shape_sorting"), 2);
+  SimRobot robot(world, noRender());
+  const int b = world.scene().blockIndex("square");
+  const Eigen::Isometry3d T_block = world.blockPose(b);
+  const double yaw = std::atan2(T_block.linear()(1, 0), T_block.linear()(0, 0));
+  const Eigen::Vector3d p = T_block.translation();
+  auto go = [&](const Eigen::Vector3d& target) {
+    ASSERT_TRUE(robot.commandTcp(robot::TcpTarget::gripperDown(target, yaw)));
+    ASSERT_EQ(runUntilDone(robot), robot::MotionState::kReached);
+  };
+  go({p.x(), p.y(), 0.10});
+  go({p.x(), p.y(), 0.02});
+  robot.commandGripper(robot::GripperCommand::kClose);
+  runUntilDone(robot);
+  EXPECT_NEAR(robot.observe().gripper_width_m, world.scene().blocks[b].size_m, 1.5e-3);  // width sensing
+  go({p.x(), p.y(), 0.12});
+  go({p.x(), p.y() + 0.20, 0.12});
+  const Eigen::Vector3d tcp = world.T_base_tcp().translation();
+  const Eigen::Vector3d block = world.blockPose(b).translation();
+  EXPECT_NEAR(block.z(), 0.12, 0.005);                         // lifted with the hand
+  EXPECT_LT((block - tcp).head<2>().norm(), 0.005);            // and carried along
+  robot.commandGripper(robot::GripperCommand::kOpen);
+  runUntilDone(robot);
+  world.stepFor(1.0);
+  EXPECT_NEAR(world.blockPose(b).translation().z(), world.scene().blocks[b].height_m / 2, 2e-3);  // dropped
+}
+
+TEST(SimRobot, HeavyBlockSlipsOutOfTheGrip) {
+  SceneSpec scene = test::shippedScene("shape_sorting");
+  const int b = scene.blockIndex("square");
+  scene.blocks[b].mass_kg = 8.0;  // weight beyond what 40 N of squeeze can hold by friction
+  World world(scene, 2);
+  SimRobot robot(world, noRender());
+  const Eigen::Vector3d p = world.blockPose(b).translation();
+  const double yaw = std::atan2(world.blockPose(b).linear()(1, 0), world.blockPose(b).linear()(0, 0));
+  robot.commandTcp(robot::TcpTarget::gripperDown({p.x(), p.y(), 0.02}, yaw));
+  runUntilDone(robot);
+  robot.commandGripper(robot::GripperCommand::kClose);
+  runUntilDone(robot);
+  robot.commandTcp(robot::TcpTarget::gripperDown({p.x(), p.y(), 0.12}, yaw));
+  runUntilDone(robot);
+  EXPECT_LT(world.blockPose(b).translation().z(), 0.05);
+}
+
+TEST(SimRobot, FaultHookDropsTheCarriedBlock) {
+  World world(test::shippedScene("shape_sorting"), 2);
+  FaultSpec fault;
+  fault.probability = 1.0;
+  fault.seed = 7;
+  world.setFault(fault);
+  SimRobot robot(world, noRender());
+  Expert expert(robot, "circle");
+  const EpisodeResult r = expert.run();
+  EXPECT_EQ(world.faultsFired(), 1);
+  EXPECT_FALSE(r.success);
+}
+
+TEST(Expert, InsertsEachBlockThroughItsOwnHole) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  for (const char* name : {"square", "circle", "triangle"}) {
+    World world(scene, 12);
+    SimRobot robot(world, noRender());
+    Expert expert(robot, name);
+    const EpisodeResult r = expert.run();
+    EXPECT_TRUE(r.success) << name << ": " << r.failure;
+    EXPECT_EQ(r.hole_passed, name);
+    EXPECT_FALSE(r.fell_off_table);
+  }
+}
+
+TEST(Expert, SameSeedGivesTheSameEpisode) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  std::vector<double> first;
+  for (int run = 0; run < 2; ++run) {
+    World world(scene, 5);
+    SimRobot robot(world, noRender());
+    Expert expert(robot, "triangle");
+    expert.run();
+    const auto v = world.stateVector();
+    if (run == 0) {
+      first = v;
+      continue;
+    }
+    ASSERT_EQ(v.size(), first.size());
+    for (std::size_t i = 0; i < v.size(); ++i) EXPECT_NEAR(v[i], first[i], 1e-9);
+  }
+}
+
+TEST(Expert, UnknownBlockIsRejected) {
+  World world(test::shippedScene("shape_sorting"), 1);
+  SimRobot robot(world, noRender());
+  EXPECT_THROW(Expert(robot, "hexagon"), std::invalid_argument);
+}
