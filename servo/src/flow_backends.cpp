@@ -138,7 +138,7 @@ std::unique_ptr<OpticalFlow> makeDis(const FlowSpec& spec) {
   const ParamReader p(spec, {"preset", "finest_scale", "patch_size", "patch_stride", "gradient_iterations",
                              "refinement_iterations", "alpha", "delta", "gamma", "mean_normalization",
                              "spatial_propagation"});
-  const std::string preset = p.choice("preset", "fast", {"ultrafast", "fast", "medium"});
+  const std::string preset = p.choice("preset", "medium", {"ultrafast", "fast", "medium"});
   const int preset_id = preset == "ultrafast" ? cv::DISOpticalFlow::PRESET_ULTRAFAST
                       : preset == "medium"    ? cv::DISOpticalFlow::PRESET_MEDIUM
                                               : cv::DISOpticalFlow::PRESET_FAST;

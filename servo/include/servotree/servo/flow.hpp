@@ -14,7 +14,7 @@ namespace servotree::servo {
 
 // A backend name and its parameters as text. Text form: "NAME" or "NAME:key=value,key=value".
 // Backends and their parameters (defaults in docs/servo.md):
-//   dis        preset (ultrafast|fast|medium; default fast), finest_scale, patch_size,
+//   dis        preset (ultrafast|fast|medium; default medium), finest_scale, patch_size,
 //              patch_stride, gradient_iterations, refinement_iterations, alpha, delta, gamma,
 //              mean_normalization, spatial_propagation
 //   farneback  pyr_scale, levels, winsize, iterations, poly_n, poly_sigma
