@@ -1,0 +1,14 @@
+# The `servotree` command. Each subcommand is one cmd_*.cpp file; the ones that need the
+# servo library or the simulation live in servo/ and sim/ subfolders, built when those parts are.
+file(GLOB core_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(servotree main.cpp command.cpp args.cpp tree_loading.cpp ${core_commands})
+target_link_libraries(servotree PRIVATE servotree::engine servotree::nodes)
+foreach(part robot servo sim)
+  if(TARGET servotree_${part})
+    target_link_libraries(servotree PRIVATE servotree_${part})
+    file(GLOB part_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/cmd_*.cpp)
+    target_sources(servotree PRIVATE ${part_commands})
+  endif()
+endforeach()
+target_include_directories(servotree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+install(TARGETS servotree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,43 @@
+// A small command-line parser shared by the subcommands: flags, options with a value,
+// repeatable options and positional arguments, with a generated --help text.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace servotree::cli {
+
+class ArgParser {
+ public:
+  ArgParser(std::string usage, std::string description);
+
+  void flag(const std::string& name, bool* value, const std::string& help);
+  void option(const std::string& name, std::string* value, const std::string& value_name, const std::string& help);
+  void repeated(const std::string& name, std::vector<std::string>* values, const std::string& value_name,
+                const std::string& help);
+  void positional(const std::string& name, std::string* value, const std::string& help, bool required = true);
+
+  /// Parses `args`. Returns false with `error` set on bad input; sets `help_requested` on --help.
+  bool parse(const std::vector<std::string>& args, std::string& error, bool& help_requested);
+  std::string helpText() const;
+
+ private:
+  struct Spec {
+    enum Kind { Flag, Option, Repeated, Positional } kind;
+    std::string name;
+    std::string value_name;
+    std::string help;
+    bool* flag = nullptr;
+    std::string* value = nullptr;
+    std::vector<std::string>* values = nullptr;
+    bool required = false;
+  };
+  std::string usage_;
+  std::string description_;
+  std::vector<Spec> specs_;
+};
+
+/// Parses a whole decimal number for an option; false if `text` is not one.
+bool parseLong(const std::string& text, long& value);
+
+}  // namespace servotree::cli

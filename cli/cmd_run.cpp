@@ -1,0 +1,116 @@
+// `servotree run TREE.xml`: instantiate a tree and tick it until it is no longer RUNNING.
+#include <iostream>
+#include <memory>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "servotree/bt/loggers/console_logger.hpp"
+#include "servotree/bt/loggers/statistics_observer.hpp"
+#include "servotree/bt/loggers/trace_file_logger.hpp"
+#include "tree_loading.hpp"
+
+namespace servotree::cli {
+namespace {
+
+/// `--set key=value`: the value typed by its text (bool, integer, real, else string), untyped
+/// entry as if a script had written `key := value`.
+bool applySetting(bt::Blackboard& blackboard, const std::string& setting, std::string& error) {
+  const auto eq = setting.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    error = "--set " + setting + ": expected key=value";
+    return false;
+  }
+  const std::string key = setting.substr(0, eq);
+  const std::string text = setting.substr(eq + 1);
+  bt::Any value;
+  if (text == "true" || text == "false") value = bt::Any(text == "true");
+  else if (bt::isIntegerLiteral(text)) value = bt::Any(bt::convertFromString<long long>(text));
+  else if (bt::isRealLiteral(text)) value = bt::Any(bt::convertFromString<double>(text));
+  else value = bt::Any(text);
+  blackboard.setAny(key, std::move(value), bt::TypeInfo());
+  return true;
+}
+
+int runTree(const std::vector<std::string>& args) {
+  std::string file, tree_id, trace_file, period_text = "10", max_ticks_text = "0";
+  std::vector<std::string> plugins, settings;
+  bool print_blackboard = false, log = false, stats = false;
+  ArgParser parser("servotree run TREE.xml [options]",
+                   "Runs a behaviour tree until it is no longer RUNNING and prints its final status.\n"
+                   "Exit status: 0 SUCCESS, 1 FAILURE (or --max-ticks reached), 2 invalid input.");
+  parser.positional("TREE.xml", &file, "the tree file (BehaviorTree.CPP v4 XML)");
+  parser.option("--tree", &tree_id, "ID", "the <BehaviorTree> to run (default: main_tree_to_execute)");
+  parser.repeated("--plugin", &plugins, "LIB.so", "load node types from a plugin");
+  parser.repeated("--set", &settings, "KEY=VALUE", "write the root blackboard before the first tick");
+  parser.flag("--print-blackboard", &print_blackboard, "print the root blackboard as JSON on the last line");
+  parser.option("--trace", &trace_file, "FILE.jsonl", "write every status change as JSON lines");
+  parser.option("--tick-period", &period_text, "MS", "longest wait between ticks (default 10; a wake-up ends it)");
+  parser.option("--max-ticks", &max_ticks_text, "N", "stop (halting the tree) after N ticks (default: no limit)");
+  parser.flag("--log", &log, "print every status change to stderr");
+  parser.flag("--stats", &stats, "print per-node statistics to stderr at the end");
+  std::string error;
+  bool help = false;
+  if (!parser.parse(args, error, help)) {
+    std::cerr << "servotree run: " << error << "\n";
+    return kInvalidInput;
+  }
+  if (help) {
+    std::cout << parser.helpText();
+    return kSuccess;
+  }
+  long period_ms = 0, max_ticks = 0;
+  if (!parseLong(period_text, period_ms) || period_ms < 0) {
+    std::cerr << "servotree run: --tick-period must be a whole number of milliseconds >= 0, got '" << period_text << "'\n";
+    return kInvalidInput;
+  }
+  if (!parseLong(max_ticks_text, max_ticks) || max_ticks < 0) {
+    std::cerr << "servotree run: --max-ticks must be a whole number >= 0, got '" << max_ticks_text << "'\n";
+    return kInvalidInput;
+  }
+
+  std::unique_ptr<bt::BehaviorTreeFactory> factory;
+  bt::Tree tree;
+  auto blackboard = bt::Blackboard::create();
+  try {
+    factory = makeFactory(plugins);
+    const std::string id = loadTreeFile(*factory, file, tree_id);
+    for (const auto& setting : settings) {
+      if (!applySetting(*blackboard, setting, error)) {
+        std::cerr << "servotree run: " << error << "\n";
+        return kInvalidInput;
+      }
+    }
+    tree = factory->createTree(id, blackboard);
+  } catch (const std::exception& e) {
+    reportError(e);
+    return kInvalidInput;
+  }
+
+  std::unique_ptr<bt::TraceFileLogger> trace;
+  std::unique_ptr<bt::ConsoleLogger> console;
+  std::unique_ptr<bt::StatisticsObserver> statistics;
+  bt::NodeStatus status = bt::NodeStatus::IDLE;
+  try {
+    if (!trace_file.empty()) trace = std::make_unique<bt::TraceFileLogger>(tree, trace_file);
+    if (log) console = std::make_unique<bt::ConsoleLogger>(tree, std::cerr);
+    if (stats) statistics = std::make_unique<bt::StatisticsObserver>(tree);
+    status = tree.tickWhileRunning(std::chrono::milliseconds(period_ms), max_ticks);
+    if (status == bt::NodeStatus::RUNNING) {
+      tree.haltTree();
+      std::cerr << "servotree run: stopped after --max-ticks " << max_ticks << " ticks; the tree was halted\n";
+    }
+  } catch (const std::exception& e) {
+    tree.haltTree();
+    reportError(e);
+    return kInvalidInput;
+  }
+  if (statistics) statistics->print(std::cerr);
+  std::cout << "status: " << status << "\n";
+  if (print_blackboard) std::cout << blackboard->toJson() << "\n";
+  return status == bt::NodeStatus::SUCCESS ? kSuccess : kFailure;
+}
+
+const bool registered = registerCommand({"run", "run a behaviour tree to completion", &runTree});
+
+}  // namespace
+}  // namespace servotree::cli

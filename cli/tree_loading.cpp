@@ -1,0 +1,28 @@
+#include "tree_loading.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+namespace servotree::cli {
+
+std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::string>& plugins) {
+  auto factory = std::make_unique<bt::BehaviorTreeFactory>();
+  for (const auto& plugin : plugins) factory->registerFromPlugin(plugin);
+  return factory;
+}
+
+std::string loadTreeFile(bt::BehaviorTreeFactory& factory, const std::string& file, const std::string& requested) {
+  factory.registerBehaviorTreeFromFile(file);
+  if (requested.empty()) return factory.mainTreeId();
+  const auto trees = factory.registeredBehaviorTrees();
+  if (std::find(trees.begin(), trees.end(), requested) == trees.end()) {
+    std::string known;
+    for (const auto& id : trees) known += (known.empty() ? "" : ", ") + id;
+    throw bt::TreeLoadError(file, 0, "--tree " + requested + ": no such tree (trees: " + known + ")");
+  }
+  return requested;
+}
+
+void reportError(const std::exception& error) { std::cerr << error.what() << "\n"; }
+
+}  // namespace servotree::cli

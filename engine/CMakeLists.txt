@@ -1,0 +1,17 @@
+# engine/: the behaviour-tree core (BehaviorTree.CPP v4 XML, nodes, blackboard, scripting,
+# factory, plugins, loggers). It links no robotics library; only tinyxml2 and the standard library.
+find_package(Threads REQUIRED)
+find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+
+file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(servotree_engine SHARED ${engine_sources})
+add_library(servotree::engine ALIAS servotree_engine)
+set_target_properties(servotree_engine PROPERTIES OUTPUT_NAME servotree_engine EXPORT_NAME engine)
+target_include_directories(servotree_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${TINYXML2_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(servotree_engine PUBLIC Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${TINYXML2_LIBRARY})
+install(TARGETS servotree_engine EXPORT servotreeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,19 @@
+// ReactiveSequence: ticks every child from the first on each tick, so that conditions before
+// a RUNNING action are checked again; a condition that fails halts the running action.
+#pragma once
+
+#include "servotree/bt/control_node.hpp"
+
+namespace servotree::bt {
+
+/// FAILURE (all children reset) as soon as a child fails; RUNNING when a child runs (every
+/// other child is halted); SUCCESS when all succeeded (SKIPPED if all were skipped).
+class ReactiveSequence : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+}  // namespace servotree::bt

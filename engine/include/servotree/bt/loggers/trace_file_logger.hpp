@@ -1,0 +1,27 @@
+// TraceFileLogger: a JSON-lines trace, one object per status change, for scripts to read:
+//   {"t_us":1532,"uid":3,"path":"MainTree/pick","id":"ServoToFrame","prev":"IDLE","status":"RUNNING"}
+// t_us: microseconds since the logger was made (steady clock). Format: docs/trace-format.md.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+
+#include "servotree/bt/tree.hpp"
+
+namespace servotree::bt {
+
+class TraceFileLogger {
+ public:
+  /// Writes to `file` (created or truncated) while this object lives; RuntimeError if it cannot.
+  TraceFileLogger(Tree& tree, const std::filesystem::path& file);
+  ~TraceFileLogger();
+  /// Pushes buffered lines to the file.
+  void flush();
+
+ private:
+  std::ofstream out_;
+  Clock::time_point start_;
+  ObserverHandle handle_;
+};
+
+}  // namespace servotree::bt

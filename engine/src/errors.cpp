@@ -1,0 +1,24 @@
+// Message formats of the engine's exceptions ("FILE:LINE: message").
+#include "servotree/bt/errors.hpp"
+
+namespace servotree::bt {
+namespace {
+std::string locate(const std::string& file, int line, const std::string& message) {
+  if (line > 0) return file + ":" + std::to_string(line) + ": " + message;
+  return file + ": " + message;
+}
+}  // namespace
+
+TreeLoadError::TreeLoadError(std::string file, int line, std::string message)
+    : std::runtime_error(locate(file, line, message)),
+      file_(std::move(file)),
+      line_(line),
+      message_(std::move(message)) {}
+
+ScriptError::ScriptError(std::string script, std::size_t position, std::string problem)
+    : std::runtime_error("script '" + script + "': at " + std::to_string(position) + ": " + problem),
+      script_(std::move(script)),
+      position_(position),
+      problem_(std::move(problem)) {}
+
+}  // namespace servotree::bt

@@ -1,0 +1,12 @@
+// JSON string escaping shared by the blackboard printer and the trace logger.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace servotree::bt::detail {
+
+/// `text` as a JSON string literal, quotes included.
+std::string jsonQuote(std::string_view text);
+
+}  // namespace servotree::bt::detail

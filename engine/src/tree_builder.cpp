@@ -1,0 +1,286 @@
+// Turns a TreeDefinition into nodes (see tree_builder.hpp). Mirrors BehaviorTree.CPP v4:
+// ports given as attributes, defaults for the rest, "{key}" entries created with the port's
+// type, SubTree remapping / _autoremap / literals into the subtree's own blackboard.
+#include "tree_builder.hpp"
+
+#include <set>
+
+#include "servotree/bt/subtree_node.hpp"
+#include "suggest.hpp"
+#include "xml_loader.hpp"
+
+namespace servotree::bt::xml {
+namespace {
+
+using tinyxml2::XMLElement;
+
+struct Location {
+  const std::string& file;
+  int line;
+};
+
+/// Numbers of any arithmetic type convert into each other (checked when read), so ports of
+/// different number types may share an entry.
+bool isArithmetic(std::type_index type) {
+  static const std::set<std::type_index> numbers = {
+      typeid(bool), typeid(char), typeid(signed char), typeid(unsigned char), typeid(short), typeid(unsigned short),
+      typeid(int), typeid(unsigned), typeid(long), typeid(unsigned long), typeid(long long),
+      typeid(unsigned long long), typeid(float), typeid(double)};
+  return numbers.count(type) != 0;
+}
+
+[[noreturn]] void fail(const Location& where, const std::string& message) {
+  throw TreeLoadError(where.file, where.line, message);
+}
+
+class TreeBuilder {
+ public:
+  TreeBuilder(const TreeRegistry& registry, const BehaviorTreeFactory& factory, Tree& tree)
+      : registry_(registry), factory_(factory), tree_(tree) {}
+
+  /// Instantiates `definition` under `blackboard`; returns the root node of the instance.
+  TreeNode* instantiate(const TreeDefinition& definition, Blackboard::Ptr blackboard, const std::string& instance_path,
+                        std::vector<std::string>& call_stack) {
+    const std::size_t index = tree_.addSubtree({definition.id, instance_path, blackboard, {}});
+    const std::string prefix = instance_path.empty() ? "" : instance_path + "/";
+    return buildNode(*definition.element->FirstChildElement(), definition, index, prefix, call_stack);
+  }
+
+ private:
+  TreeNode* buildNode(const XMLElement& element, const TreeDefinition& definition, std::size_t subtree_index,
+                      const std::string& prefix, std::vector<std::string>& call_stack) {
+    const Location where{definition.file, element.GetLineNum()};
+    const std::string id = nodeIdOf(element, definition.file);
+    Blackboard::Ptr blackboard = tree_.subtrees()[subtree_index].blackboard;
+
+    auto manifest_it = factory_.manifests().find(id);
+    if (manifest_it == factory_.manifests().end()) fail(where, "unknown node type '" + id + "'");
+    const TreeNodeManifest& manifest = manifest_it->second;
+
+    NodeConfig config;
+    config.blackboard = blackboard;
+    config.enums = factory_.enums();
+    config.manifest = &manifest;
+    config.uid = nextUid(where);
+    config.tree_id = definition.id;
+    config.file = definition.file;
+    config.line = where.line;
+    const char* name_attr = element.Attribute("name");
+    const std::string name = name_attr ? name_attr : id;
+    config.path = uniquePath(prefix + name, config.uid);
+
+    const bool is_subtree = id == "SubTree";
+    for (auto* attr = element.FirstAttribute(); attr; attr = attr->Next()) {
+      const std::string key = attr->Name();
+      if (key == "name" || key == "ID") continue;
+      if (!key.empty() && key.front() == '_') {
+        if (readConditionAttribute(config, key, attr->Value())) continue;
+        if (is_subtree && key == "_autoremap") continue;
+        fail(where, "unknown attribute '" + key + "' (special attributes are _skipIf, _failureIf, _successIf, _while, "
+                    "_onSuccess, _onFailure, _post, _onHalted" + std::string(is_subtree ? ", _autoremap" : "") + ")");
+      }
+      if (is_subtree) continue;  // SubTree ports are remappings, handled below
+      auto port = manifest.ports.find(key);
+      if (port == manifest.ports.end()) {
+        std::vector<std::string> names;
+        for (const auto& [port_name, info] : manifest.ports) names.push_back(port_name);
+        fail(where, "node '" + name + "' (" + id + ") has no port '" + key + "'" + detail::didYouMean(key, names) +
+                        "; its ports are: " + detail::joinNames(names));
+      }
+      addPortValue(config, key, port->second, attr->Value(), where);
+    }
+    if (!is_subtree) {
+      for (const auto& [port_name, info] : manifest.ports) {
+        const bool given = config.input_ports.count(port_name) || config.output_ports.count(port_name);
+        if (!given && info.defaultValue()) addPortValue(config, port_name, info, *info.defaultValue(), where);
+      }
+    }
+
+    auto builder = factory_.builders().find(id);
+    TreeNode::Ptr node;
+    try {
+      node = builder->second(name, config);
+    } catch (const TreeLoadError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail(where, "cannot create node '" + name + "' (" + id + "): " + e.what());
+    }
+    if (!node) fail(where, "the builder of '" + id + "' returned no node");
+    attachConditions(*node, where);
+    node->attachToTree(tree_.context());
+    TreeNode* raw = node.get();
+    tree_.subtreeAt(subtree_index).nodes.push_back(std::move(node));
+
+    if (is_subtree) {
+      buildSubtree(element, *static_cast<SubTreeNode*>(raw), blackboard, where, call_stack);
+      return raw;
+    }
+    for (auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      TreeNode* child_node = buildNode(*child, definition, subtree_index, raw->fullPath() + "/", call_stack);
+      if (auto* control = dynamic_cast<ControlNode*>(raw)) control->addChild(child_node);
+      else if (auto* decorator = dynamic_cast<DecoratorNode*>(raw)) {
+        if (decorator->child()) fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
+        decorator->setChild(child_node);
+      } else {
+        fail(where, "'" + id + "' is a leaf and cannot have children");
+      }
+    }
+    if (auto* decorator = dynamic_cast<DecoratorNode*>(raw); decorator && !decorator->child())
+      fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
+    if (auto* control = dynamic_cast<ControlNode*>(raw); control && control->childrenCount() == 0)
+      fail(where, "control node '" + name + "' (" + id + ") needs at least one child");
+    return raw;
+  }
+
+  void buildSubtree(const XMLElement& element, SubTreeNode& node, const Blackboard::Ptr& parent_blackboard,
+                    const Location& where, std::vector<std::string>& call_stack) {
+    const std::string subtree_id = element.Attribute("ID");
+    auto definition = registry_.trees.find(subtree_id);
+    if (definition == registry_.trees.end()) {
+      std::vector<std::string> ids;
+      for (const auto& [tree_id, def] : registry_.trees) ids.push_back(tree_id);
+      fail(where, "SubTree ID '" + subtree_id + "' is not a registered tree" + detail::didYouMean(subtree_id, ids) +
+                      "; trees: " + detail::joinNames(ids));
+    }
+    for (const auto& caller : call_stack) {
+      if (caller == subtree_id) {
+        std::string cycle;
+        for (const auto& id : call_stack) cycle += id + " -> ";
+        fail(where, "recursive SubTree: " + cycle + subtree_id);
+      }
+    }
+    node.setSubtreeId(subtree_id);
+    Blackboard::Ptr blackboard = Blackboard::create(parent_blackboard);
+    std::set<std::string> remapped;
+    for (auto* attr = element.FirstAttribute(); attr; attr = attr->Next()) {
+      const std::string key = attr->Name();
+      if (key == "name" || key == "ID") continue;
+      if (key == "_autoremap") {
+        try {
+          blackboard->enableAutoRemapping(convertFromString<bool>(attr->Value()));
+        } catch (const std::exception& e) {
+          fail(where, std::string("_autoremap: ") + e.what());
+        }
+        continue;
+      }
+      if (!key.empty() && key.front() == '_') continue;  // conditions, handled by the node
+      remapPort(*blackboard, key, attr->Value(), TypeInfo(), where);
+      remapped.insert(key);
+    }
+    if (auto model = registry_.subtree_models.find(subtree_id); model != registry_.subtree_models.end()) {
+      for (const auto& [port_name, info] : model->second.ports) {
+        if (remapped.count(port_name)) continue;
+        if (info.defaultValue()) remapPort(*blackboard, port_name, *info.defaultValue(), info, where);
+      }
+    }
+    call_stack.push_back(subtree_id);
+    TreeNode* child = instantiate(*definition->second, blackboard, node.fullPath(), call_stack);
+    call_stack.pop_back();
+    node.setChild(child);
+  }
+
+  void remapPort(Blackboard& blackboard, const std::string& port, const std::string& value, const TypeInfo& type,
+                 const Location& where) {
+    if (auto key = blackboardKeyOf(value, port)) {
+      blackboard.addSubtreeRemapping(port, std::string(*key));
+      return;
+    }
+    try {
+      if (type.isStronglyTyped()) blackboard.createEntry(port, type);
+      blackboard.set(port, value);
+    } catch (const std::exception& e) {
+      fail(where, "SubTree port '" + port + "': " + e.what());
+    }
+  }
+
+  void addPortValue(NodeConfig& config, const std::string& port, const PortInfo& info, const std::string& value,
+                    const Location& where) {
+    const bool is_pointer = blackboardKeyOf(value, port).has_value();
+    if (info.direction() == PortDirection::OUTPUT && !is_pointer)
+      fail(where, "output port '" + port + "' needs a blackboard key such as {" + port + "}, got '" + value + "'");
+    if (info.direction() != PortDirection::OUTPUT) config.input_ports[port] = value;
+    if (info.direction() != PortDirection::INPUT) config.output_ports[port] = value;
+    if (!is_pointer) return;
+    const std::string key(*blackboardKeyOf(value, port));
+    auto existing = config.blackboard->getEntry(key);
+    if (existing && existing->info.isStronglyTyped() && info.isStronglyTyped() &&
+        existing->info.type() != info.type() && existing->info.type() != typeid(std::string) &&
+        info.type() != typeid(std::string) && !(isArithmetic(existing->info.type()) && isArithmetic(info.type()))) {
+      fail(where, "port '" + port + "' has type " + info.typeName() + ", but blackboard entry '" + key +
+                      "' is used elsewhere with type " + existing->info.typeName());
+    }
+    if (!existing) config.blackboard->createEntry(key, info);
+  }
+
+  static bool readConditionAttribute(NodeConfig& config, const std::string& key, const char* value) {
+    for (std::size_t i = 0; i < config.pre_conditions.size(); ++i) {
+      if (key == attributeName(static_cast<PreCond>(i))) {
+        config.pre_conditions[i] = value;
+        return true;
+      }
+    }
+    for (std::size_t i = 0; i < config.post_conditions.size(); ++i) {
+      if (key == attributeName(static_cast<PostCond>(i))) {
+        config.post_conditions[i] = value;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  static void attachConditions(TreeNode& node, const Location& where) {
+    std::array<ScriptFunction, std::size_t(PreCond::COUNT_)> pre;
+    std::array<ScriptFunction, std::size_t(PostCond::COUNT_)> post;
+    auto parse = [&](const std::string& code, std::string_view attribute) -> ScriptFunction {
+      if (code.empty()) return {};
+      try {
+        return parseScript(code);
+      } catch (const ScriptError& e) {
+        fail(where, std::string(attribute) + ": " + e.what());
+      }
+    };
+    const NodeConfig& config = node.config();
+    for (std::size_t i = 0; i < pre.size(); ++i) pre[i] = parse(config.pre_conditions[i], attributeName(PreCond(i)));
+    for (std::size_t i = 0; i < post.size(); ++i) post[i] = parse(config.post_conditions[i], attributeName(PostCond(i)));
+    node.setConditionScripts(std::move(pre), std::move(post));
+  }
+
+  std::uint16_t nextUid(const Location& where) {
+    if (next_uid_ == 0xFFFF) fail(where, "the tree has more than 65534 nodes");
+    return next_uid_++;
+  }
+
+  std::string uniquePath(const std::string& path, std::uint16_t uid) {
+    if (used_paths_.insert(path).second) return path;
+    std::string unique = path + "::" + std::to_string(uid);
+    used_paths_.insert(unique);
+    return unique;
+  }
+
+  const TreeRegistry& registry_;
+  const BehaviorTreeFactory& factory_;
+  Tree& tree_;
+  std::uint16_t next_uid_ = 1;
+  std::set<std::string> used_paths_;
+};
+
+}  // namespace
+
+Tree buildTree(const TreeRegistry& registry, const BehaviorTreeFactory& factory, const std::string& tree_id,
+               Blackboard::Ptr blackboard) {
+  auto definition = registry.trees.find(tree_id);
+  if (definition == registry.trees.end()) {
+    std::vector<std::string> ids;
+    for (const auto& [id, def] : registry.trees) ids.push_back(id);
+    throw TreeLoadError("<factory>", 0, "no tree with ID '" + tree_id + "' is registered" + detail::didYouMean(tree_id, ids) +
+                                            "; trees: " + detail::joinNames(ids));
+  }
+  Tree tree;
+  tree.setSourceFile(definition->second->file);
+  TreeBuilder builder(registry, factory, tree);
+  std::vector<std::string> call_stack{tree_id};
+  builder.instantiate(*definition->second, blackboard ? blackboard : Blackboard::create(), "", call_stack);
+  return tree;
+}
+
+}  // namespace servotree::bt::xml

@@ -1,0 +1,11 @@
+# nodes/: the task nodes that bind the engine to the servo library and the robot.
+file(GLOB_RECURSE nodes_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(nodes_sources)
+  add_library(servotree_nodes SHARED ${nodes_sources})
+  target_include_directories(servotree_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(servotree_nodes PUBLIC servotree::engine)
+else()
+  add_library(servotree_nodes INTERFACE)
+  target_link_libraries(servotree_nodes INTERFACE servotree::engine)
+endif()
+add_library(servotree::nodes ALIAS servotree_nodes)
