@@ -13,5 +13,7 @@ servotree_add_test(servo_tests
     test_servo_controller.cpp
     test_keyframes.cpp
     test_sequence_tracker.cpp
+    test_selection.cpp
+    test_mlp.cpp
   LIBS servotree::servo nlohmann_json::nlohmann_json)
 target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

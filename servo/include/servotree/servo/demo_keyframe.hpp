@@ -21,8 +21,9 @@ struct DemoKeyframe {
   std::string label;  // "demo 'tri_7' frame 12", for messages
 
   // Frame `frame` of `demo`, whose images must be loaded. Throws std::invalid_argument naming
-  // the demo and frame if they are not, or if the index is out of range.
-  static DemoKeyframe fromDemo(const Demonstration& demo, std::size_t frame);
+  // the demo and frame if they are not, or if the index is out of range. `gray`, when given, is
+  // the frame's cached flowInputGray (e.g. DemoSetEntry::first_gray).
+  static DemoKeyframe fromDemo(const Demonstration& demo, std::size_t frame, const cv::Mat& gray = cv::Mat());
 };
 
 }  // namespace servotree::servo
