@@ -5,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 namespace servotree::servo {
 
 Correspondences findCorrespondences(const RgbdView& demo, const cv::Mat& demo_mask, const RgbdView& live,
@@ -20,6 +22,12 @@ Correspondences findCorrespondences(const RgbdView& demo, const cv::Mat& demo_ma
   if (!valid_flow.empty() && (valid_flow.type() != CV_8UC1 || valid_flow.size() != demo_size))
     throw std::invalid_argument("findCorrespondences: flow validity mask must be 8-bit 1-channel of the demo's size");
 
+  cv::Mat mask = demo_mask;
+  if (params.mask_erosion_px > 0) {
+    const int k = 2 * params.mask_erosion_px + 1;
+    cv::erode(demo_mask, mask, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+  }
+
   struct Candidate {
     Eigen::Vector3d p_demo, p_live;
     Eigen::Vector3f c_demo, c_live;
@@ -28,7 +36,7 @@ Correspondences findCorrespondences(const RgbdView& demo, const cv::Mat& demo_ma
   std::vector<Candidate> found;
   Correspondences out;
   for (int v = 0; v < demo_size.height; ++v) {
-    const std::uint8_t* m = demo_mask.ptr<std::uint8_t>(v);
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
     const std::uint8_t* ok = valid_flow.empty() ? nullptr : valid_flow.ptr<std::uint8_t>(v);
     const float* d = demo.depth_m.ptr<float>(v);
     const cv::Vec2f* f = flow.ptr<cv::Vec2f>(v);

@@ -96,6 +96,25 @@ TEST(ServoCorrespondences, DropsPixelsWithoutDepthOrOutsideTheMaskOrFlowMask) {
   EXPECT_EQ(findCorrespondences(demo.view, mask, demo.view, far_flow).size(), 0u);
 }
 
+TEST(ServoCorrespondences, MaskErosionDropsTheOutline) {
+  const CameraIntrinsics K = defaultIntrinsics(64, 64);
+  const RenderedView demo = render(blockScene(true, false), K, cameraLookingDown(0.0, 0.0, 0.25));
+  const cv::Mat zero_flow(64, 64, CV_32FC2, cv::Scalar(0, 0));
+  CorrespondenceParams p;
+  const Correspondences all = findCorrespondences(demo.view, demo.mask(1), demo.view, zero_flow, {}, p);
+  p.mask_erosion_px = 1;
+  const Correspondences inner = findCorrespondences(demo.view, demo.mask(1), demo.view, zero_flow, {}, p);
+  EXPECT_LT(inner.size(), all.size());
+  EXPECT_GT(inner.size(), 0u);
+  // Every kept pixel has all 8 neighbours inside the original mask.
+  const cv::Mat mask = demo.mask(1);
+  for (Eigen::Index i = 0; i < inner.pixels_demo.cols(); ++i) {
+    const int u = static_cast<int>(inner.pixels_demo(0, i)), v = static_cast<int>(inner.pixels_demo(1, i));
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du) ASSERT_EQ(mask.at<std::uint8_t>(v + dv, u + du), 255);
+  }
+}
+
 TEST(ServoCorrespondences, ThinningIsSeededAndExact) {
   const CameraIntrinsics K = defaultIntrinsics(64, 64);
   const RenderedView demo = render(blockScene(true, false), K, cameraLookingDown(0.0, 0.0, 0.25));

@@ -56,12 +56,13 @@ TEST_F(ServoSequence, PlanServoesStartAndPreGraspAndReplaysTheRest) {
 
 TEST_F(ServoSequence, ReplaysThePartRelativeToWhereTheBlockNowIs) {
   // The block has moved since the demo; the grasp must follow it. The block has turned against
-  // the table, so DIS smooths some of the table's flow into the block's: full resolution and
-  // the forward-backward check keep that bias well under a degree.
+  // the table, so DIS smooths some of the table's flow into the block's: full resolution, the
+  // forward-backward check and a shrunk mask keep that bias well under a degree.
   world_.intrinsics = defaultIntrinsics(256, 256);
   demo_ = makeGraspDemo(world_);
   SequenceParams params;
   params.servo.match.check_consistency = true;
+  params.servo.match.correspondences.mask_erosion_px = 2;
   const Eigen::Isometry3d M = Eigen::Translation3d(0.012, -0.008, 0.0) * Eigen::AngleAxisd(0.12, Eigen::Vector3d::UnitZ());
   for (Box& b : world_.scene.boxes) b.T_world_box = M * b.T_world_box;
   world_.T_base_tcp = gripperDown(0.025, 0.01, 0.29, 0.2 - 0.1);

@@ -18,6 +18,9 @@ struct CorrespondenceParams {
   DepthLimits depth;           // applied to demo and live depth
   std::size_t max_count = 0;   // keep at most this many (random subset), 0 = keep all
   std::uint64_t seed = 0;      // of the subset choice
+  // Shrink the demo mask by this many pixels first: flow along an object's outline is pulled
+  // towards the background's motion by the flow's smoothing, which biases the fit.
+  int mask_erosion_px = 0;
 };
 
 // Column i of each matrix belongs to correspondence i.
