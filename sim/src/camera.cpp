@@ -39,8 +39,9 @@ CameraView wristView(const CameraSpec& spec, const Eigen::Isometry3d& T_base_tcp
 CameraView sceneView(const SceneSpec& scene, int w, int h) {
   CameraView v;
   v.intrinsics = d435Intrinsics(w, h, 0.75);
-  const Eigen::Vector3d target(scene.box.center_m.x(), 0.5 * scene.box.center_m.y(), 0.04);
-  v.T_base_cam = lookAt(target + Eigen::Vector3d(0.85, -0.55, 0.60), target);
+  // In front of the table, to the right of the robot, looking past the blocks at the arm.
+  const Eigen::Vector3d target(0.8 * scene.box.center_m.x(), 0.3 * scene.box.center_m.y(), 0.12);
+  v.T_base_cam = lookAt(target + Eigen::Vector3d(0.95, -0.80, 0.70), target);
   v.near_m = 0.05;
   v.far_m = 6.0;
   return v;

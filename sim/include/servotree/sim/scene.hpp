@@ -92,8 +92,8 @@ struct CameraSpec {
   double fx_per_width = 0.961;  ///< D435 colour camera: fx = 615 px at 640 wide
   double near_m = 0.02;
   double far_m = 4.0;
-  Eigen::Vector3d p_tcp_cam_m{0.07, 0.0, -0.10};  ///< wrist camera position in the TCP frame
-  double pitch_rad = -0.30;  ///< tilt of the optical axis towards the fingers (about TCP y)
+  Eigen::Vector3d p_tcp_cam_m{0.08, 0.0, -0.08};  ///< wrist camera position in the TCP frame
+  double pitch_rad = -0.50;  ///< tilt of the optical axis towards the fingers (about TCP y)
 };
 
 struct PhysicsSpec {

@@ -1,0 +1,43 @@
+// Converts a simulated expert recording (sim::Recording) into a servo::Demonstration, the one
+// on-disk demo format (docs/demo-format.md). Header-only so the record command and its tests share it.
+#pragma once
+
+#include <string>
+
+#include "servotree/servo/demo.hpp"
+#include "servotree/servo/keyframes.hpp"
+#include "servotree/sim/recorder.hpp"
+
+namespace servotree::cli::sim_util {
+
+/// Frames, poses, gripper commands and widths, parts, camera model; keyframes by the format's
+/// rule (servo::markKeyframes).
+inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std::string& name) {
+  servo::Demonstration demo;
+  demo.name = name;
+  demo.task = rec.scene;
+  demo.scene_seed = rec.seed;
+  demo.target_object = rec.object;
+  demo.intrinsics.fx = rec.intrinsics.fx_px;
+  demo.intrinsics.fy = rec.intrinsics.fy_px;
+  demo.intrinsics.cx = rec.intrinsics.cx_px;
+  demo.intrinsics.cy = rec.intrinsics.cy_px;
+  demo.intrinsics.width = rec.intrinsics.width_px;
+  demo.intrinsics.height = rec.intrinsics.height_px;
+  demo.T_tcp_cam = rec.T_tcp_cam;
+  for (const sim::RecordedFrame& f : rec.frames) {
+    servo::DemoFrame d;
+    d.T_base_tcp = f.observation.T_base_tcp;
+    d.gripper_command = f.gripper_close_command ? servo::GripperCommand::Close : servo::GripperCommand::Open;
+    d.gripper_width_m = f.observation.gripper_width_m;
+    d.part = f.part;
+    d.rgb = f.observation.rgb;
+    d.depth_m = f.observation.depth_m;
+    d.mask = f.foreground_mask;
+    demo.frames.push_back(std::move(d));
+  }
+  servo::markKeyframes(demo);  // the format's one keyframe rule (servo/keyframes.hpp)
+  return demo;
+}
+
+}  // namespace servotree::cli::sim_util
