@@ -8,7 +8,7 @@
 namespace servotree::servo::bench {
 namespace {
 
-void BM_Ranking(benchmark::State& state, DistanceKind kind) {
+void BM_Ranking(benchmark::State& state, DistanceKind kind, const std::string& spec) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const BenchPair pair = makePair(256, 256);
   std::vector<Demonstration> demos;
@@ -18,23 +18,25 @@ void BM_Ranking(benchmark::State& state, DistanceKind kind) {
     demos.push_back(d);
   }
   const DemoSet set = DemoSet::fromDemonstrations(std::move(demos));
-  auto flow = makeOpticalFlow("dis");
+  auto flow = makeOpticalFlow(spec);
   const Mlp mlp({3, 64, 64, 32, 1}, 0);
   SelectionParams params;
   params.distance = kind;
   params.mlp = &mlp;
   params.keep_diagnostics = false;
   for (auto _ : state) benchmark::DoNotOptimize(rankDemonstrations(pair.live, set, *flow, params));
-  state.SetLabel(toString(kind));
+  state.SetLabel(std::string(toString(kind)) + " " + spec);
 }
 
-#define SERVO_RANKING_BENCH(NAME, KIND) \
-  BENCHMARK_CAPTURE(BM_Ranking, NAME, KIND)->Arg(10)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond)
+#define SERVO_RANKING_BENCH(NAME, KIND, SPEC) \
+  BENCHMARK_CAPTURE(BM_Ranking, NAME, KIND, std::string(SPEC))->Arg(10)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond)
 
-SERVO_RANKING_BENCH(reprojection, DistanceKind::Reprojection);
-SERVO_RANKING_BENCH(point_quality, DistanceKind::PointQuality);
-SERVO_RANKING_BENCH(learned, DistanceKind::Learned);
-SERVO_RANKING_BENCH(random, DistanceKind::Random);
+SERVO_RANKING_BENCH(reprojection_fast, DistanceKind::Reprojection, "dis:preset=fast");
+SERVO_RANKING_BENCH(reprojection_medium, DistanceKind::Reprojection, "dis:preset=medium");
+SERVO_RANKING_BENCH(point_quality_fast, DistanceKind::PointQuality, "dis:preset=fast");
+SERVO_RANKING_BENCH(learned_fast, DistanceKind::Learned, "dis:preset=fast");
+SERVO_RANKING_BENCH(learned_medium, DistanceKind::Learned, "dis:preset=medium");
+SERVO_RANKING_BENCH(random, DistanceKind::Random, "dis");
 
 }  // namespace
 }  // namespace servotree::servo::bench

@@ -26,9 +26,15 @@ FitResult failure(FitFailureReason reason, const std::string& message) {
   return result;
 }
 
-// Squared residuals |T * src - dst|^2 for every pair.
-Eigen::ArrayXd squaredResiduals(const Eigen::Isometry3d& T, const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst) {
-  return ((T.linear() * src).colwise() + T.translation() - dst).colwise().squaredNorm().transpose().array();
+// Squared residuals |T * src - dst|^2 for every pair, into `out` (sized once by the caller: a
+// fresh 5000-point temporary per hypothesis made the allocator return memory to the system and
+// fetch it again, which cost more than the arithmetic).
+void squaredResiduals(const Eigen::Isometry3d& T, const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst,
+                      Eigen::ArrayXd& out) {
+  const Eigen::Matrix3d R = T.linear();
+  const Eigen::Vector3d t = T.translation();
+  out.resize(src.cols());
+  for (Eigen::Index i = 0; i < src.cols(); ++i) out[i] = (R * src.col(i) + t - dst.col(i)).squaredNorm();
 }
 
 struct Score {
@@ -47,12 +53,6 @@ Score score(const Eigen::ArrayXd& squared, double threshold_sq) {
       s.residual_sum += std::sqrt(squared[i]);
     }
   return s;
-}
-
-Eigen::Matrix3Xd select(const Eigen::Matrix3Xd& points, const std::vector<Eigen::Index>& indices) {
-  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(indices.size()));
-  for (std::size_t i = 0; i < indices.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points.col(indices[i]);
-  return out;
 }
 
 // Hypotheses needed to draw an all-inlier sample with `confidence`, at inlier ratio w.
@@ -102,6 +102,8 @@ FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& ds
 
   std::optional<Eigen::Isometry3d> best_T;
   Score best;
+  Eigen::ArrayXd squared(src.cols());
+  Eigen::Matrix3Xd sample_src(3, params.sample_size), sample_dst(3, params.sample_size);
   int budget = params.max_hypotheses;
   int drawn = 0;
   for (; drawn < budget; ++drawn) {
@@ -111,9 +113,14 @@ FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& ds
       while (std::find(sample.begin(), sample.begin() + static_cast<long>(k), candidate) != sample.begin() + static_cast<long>(k));
       sample[k] = candidate;
     }
-    const auto T = fitRigid(select(src, sample), select(dst, sample), params.dof);
+    for (std::size_t k = 0; k < sample.size(); ++k) {
+      sample_src.col(static_cast<Eigen::Index>(k)) = src.col(sample[k]);
+      sample_dst.col(static_cast<Eigen::Index>(k)) = dst.col(sample[k]);
+    }
+    const auto T = fitRigid(sample_src, sample_dst, params.dof);
     if (!T) continue;  // a degenerate sample counts against the budget but proposes nothing
-    const Score s = score(squaredResiduals(*T, src, dst), threshold_sq);
+    squaredResiduals(*T, src, dst, squared);
+    const Score s = score(squared, threshold_sq);
     if (!best_T || s.betterThan(best)) {
       best = s;
       best_T = T;
@@ -130,19 +137,25 @@ FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& ds
 
   // Refit on the inliers while that does not lose inliers.
   Eigen::Isometry3d T = *best_T;
-  Eigen::ArrayXd squared = squaredResiduals(T, src, dst);
+  squaredResiduals(T, src, dst, squared);
+  Eigen::ArrayXd refit_squared(src.cols());
+  Eigen::Matrix3Xd inlier_src(3, src.cols()), inlier_dst(3, src.cols());
   for (int it = 0; it < params.refit_iterations; ++it) {
-    std::vector<Eigen::Index> inliers;
+    Eigen::Index k = 0;
     for (Eigen::Index i = 0; i < squared.size(); ++i)
-      if (squared[i] < threshold_sq) inliers.push_back(i);
-    const auto refit = fitRigid(select(src, inliers), select(dst, inliers), params.dof);
+      if (squared[i] < threshold_sq) {
+        inlier_src.col(k) = src.col(i);
+        inlier_dst.col(k) = dst.col(i);
+        ++k;
+      }
+    const auto refit = fitRigid(inlier_src.leftCols(k), inlier_dst.leftCols(k), params.dof);
     if (!refit) break;
-    const Eigen::ArrayXd refit_squared = squaredResiduals(*refit, src, dst);
+    squaredResiduals(*refit, src, dst, refit_squared);
     const Score s = score(refit_squared, threshold_sq);
     if (s.inliers < best.inliers) break;
     const bool changed = s.inliers != best.inliers;
     T = *refit;
-    squared = refit_squared;
+    squared.swap(refit_squared);
     best = s;
     if (!changed) break;
   }

@@ -17,44 +17,63 @@ constexpr double kMinSpread_m = 1e-6;
 
 const char* toString(FitDof dof) { return dof == FitDof::XyzYaw ? "4dof" : "6dof"; }
 
-bool isDegenerate(const Eigen::Matrix3Xd& points, FitDof dof) {
-  const Eigen::Index n = points.cols();
-  if (n < (dof == FitDof::Full6 ? 3 : 2)) return true;
-  const Eigen::Vector3d mean = points.rowwise().mean();
-  const Eigen::Matrix3Xd centred = points.colwise() - mean;
-  if (dof == FitDof::XyzYaw) {
-    // Yaw is fixed by any horizontal spread.
-    return std::sqrt(centred.topRows<2>().squaredNorm() / n) < kMinSpread_m;
+namespace {
+
+// Mean and covariance of a point set in one pass, without temporaries the size of the set.
+void moments(const Eigen::Ref<const Eigen::Matrix3Xd>& p, Eigen::Vector3d& mean, Eigen::Matrix3d& covariance) {
+  const double n = static_cast<double>(p.cols());
+  mean = p.rowwise().sum() / n;
+  covariance.setZero();
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    const Eigen::Vector3d d = p.col(i) - mean;
+    covariance.noalias() += d * d.transpose();
   }
-  const Eigen::Matrix3d covariance = centred * centred.transpose() / static_cast<double>(n);
-  const Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance, Eigen::EigenvaluesOnly)
-                                    .eigenvalues();  // ascending
+  covariance /= n;
+}
+
+bool degenerate(const Eigen::Matrix3d& covariance, FitDof dof) {
+  if (dof == FitDof::XyzYaw) return std::sqrt(std::max(0.0, covariance(0, 0) + covariance(1, 1))) < kMinSpread_m;
+  const Eigen::Vector3d eigen =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance, Eigen::EigenvaluesOnly).eigenvalues();  // ascending
   return std::sqrt(std::max(0.0, eigen[1])) < kMinSpread_m;
 }
 
-std::optional<Eigen::Isometry3d> fitRigid(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, FitDof dof) {
-  if (src.cols() != dst.cols() || isDegenerate(src, dof) || isDegenerate(dst, dof)) return std::nullopt;
+}  // namespace
+
+bool isDegenerate(const Eigen::Ref<const Eigen::Matrix3Xd>& points, FitDof dof) {
+  if (points.cols() < (dof == FitDof::Full6 ? 3 : 2)) return true;
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d covariance;
+  moments(points, mean, covariance);
+  return degenerate(covariance, dof);
+}
+
+std::optional<Eigen::Isometry3d> fitRigid(const Eigen::Ref<const Eigen::Matrix3Xd>& src, const Eigen::Ref<const Eigen::Matrix3Xd>& dst, FitDof dof) {
+  const Eigen::Index n = src.cols();
+  if (dst.cols() != n || n < (dof == FitDof::Full6 ? 3 : 2)) return std::nullopt;
+  Eigen::Vector3d mean_src, mean_dst;
+  Eigen::Matrix3d cov_src, cov_dst;
+  moments(src, mean_src, cov_src);
+  moments(dst, mean_dst, cov_dst);
+  if (degenerate(cov_src, dof) || degenerate(cov_dst, dof)) return std::nullopt;
+  // Cross-covariance of the centred sets: H = sum (dst_i - mean_dst)(src_i - mean_src)^T.
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) H.noalias() += (dst.col(i) - mean_dst) * (src.col(i) - mean_src).transpose();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   if (dof == FitDof::Full6) {
-    // Eigen's Umeyama without scale is the Kabsch solution, with the reflection case handled.
-    T.matrix() = Eigen::umeyama(src, dst, false);
-    if (!T.matrix().allFinite()) return std::nullopt;
-    return T;
+    // Kabsch: R = U diag(1, 1, det(U V^T)) V^T maximises trace(R^T H), no reflection.
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Vector3d d(1.0, 1.0, (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0);
+    T.linear() = svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose();
+  } else {
+    // 4-DoF: the yaw that best aligns the centred horizontal coordinates has a closed form,
+    // atan2(sum cross, sum dot); z only shifts.
+    const double cross = H(1, 0) - H(0, 1);  // sum (sx dy - sy dx)
+    const double dot = H(0, 0) + H(1, 1);    // sum (sx dx + sy dy)
+    T.linear() = Eigen::AngleAxisd(std::atan2(cross, dot), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
-  // 4-DoF: the yaw that best aligns the centred horizontal coordinates has a closed form,
-  // atan2(sum cross, sum dot); z only shifts.
-  const Eigen::Vector3d mean_src = src.rowwise().mean();
-  const Eigen::Vector3d mean_dst = dst.rowwise().mean();
-  double cross = 0.0, dot = 0.0;
-  for (Eigen::Index i = 0; i < src.cols(); ++i) {
-    const double sx = src(0, i) - mean_src.x(), sy = src(1, i) - mean_src.y();
-    const double dx = dst(0, i) - mean_dst.x(), dy = dst(1, i) - mean_dst.y();
-    cross += sx * dy - sy * dx;
-    dot += sx * dx + sy * dy;
-  }
-  const double yaw = std::atan2(cross, dot);
-  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = mean_dst - T.linear() * mean_src;
+  if (!T.matrix().allFinite()) return std::nullopt;
   return T;
 }
 

@@ -19,10 +19,10 @@ const char* toString(FitDof dof);  // "6dof" / "4dof"
 // The rigid T minimising sum_i |T * src_i - dst_i|^2 under `dof`. src and dst have the same
 // number of columns (>= 3 for Full6, >= 2 for XyzYaw). nullopt when the points do not fix the
 // transform: coincident or collinear points (Full6), or no spread across z (XyzYaw).
-std::optional<Eigen::Isometry3d> fitRigid(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst,
+std::optional<Eigen::Isometry3d> fitRigid(const Eigen::Ref<const Eigen::Matrix3Xd>& src, const Eigen::Ref<const Eigen::Matrix3Xd>& dst,
                                           FitDof dof = FitDof::Full6);
 
 // True when `points` cannot fix a transform of this kind (see fitRigid).
-bool isDegenerate(const Eigen::Matrix3Xd& points, FitDof dof);
+bool isDegenerate(const Eigen::Ref<const Eigen::Matrix3Xd>& points, FitDof dof);
 
 }  // namespace servotree::servo
