@@ -1,5 +1,5 @@
 // One full servo step (flow + correspondences + fit + control) at 256x256 and 640x480, with and
-// without the forward-backward flow check, with DIS fast and medium (w=640 means 640x480).
+// without the forward-backward flow check, with DIS fast and medium.
 #include <benchmark/benchmark.h>
 
 #include "bench_scene.hpp"
@@ -9,8 +9,7 @@ namespace servotree::servo::bench {
 namespace {
 
 void BM_ServoStep(benchmark::State& state) {
-  const int width = static_cast<int>(state.range(0));
-  const int height = width == 640 ? 480 : static_cast<int>(state.range(1));
+  const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
   const bool consistency = state.range(2) != 0;
   const std::string spec = state.range(3) != 0 ? "dis:preset=medium" : "dis:preset=fast";
   const BenchPair pair = makePair(width, height);
@@ -30,7 +29,14 @@ void BM_ServoStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ServoStep)
     ->ArgNames({"w", "h", "fb", "medium"})
-    ->ArgsProduct({{256, 640}, {256}, {0, 1}, {0, 1}})
+    ->Args({256, 256, 0, 0})
+    ->Args({640, 480, 0, 0})
+    ->Args({256, 256, 1, 0})
+    ->Args({640, 480, 1, 0})
+    ->Args({256, 256, 0, 1})
+    ->Args({640, 480, 0, 1})
+    ->Args({256, 256, 1, 1})
+    ->Args({640, 480, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
