@@ -120,7 +120,9 @@ Eigen::Vector3d Expert::graspPoint() const {
     }
     p += face_dir * (apothem - (apothem + circum) / 2);
   }
-  p.z() = b.height_m / 2;
+  // At the block's centre height: the pads (5 cm long) then cover its upper part; this also
+  // grasps the top block of a tower.
+  p.z() = T.translation().z();
   return p;
 }
 
