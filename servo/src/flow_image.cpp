@@ -18,4 +18,19 @@ cv::Mat flowInputGray(const cv::Mat& rgb) {
   return gray;
 }
 
+cv::Mat flattenBackground(const cv::Mat& gray, const cv::Mat& mask, int margin_px) {
+  if (gray.type() != CV_8UC1 || mask.type() != CV_8UC1 || gray.size() != mask.size())
+    throw std::invalid_argument("flattenBackground: grey image and mask must be 8-bit 1-channel of the same size");
+  if (margin_px < 0) throw std::invalid_argument("flattenBackground: margin_px must not be negative");
+  cv::Mat keep = mask == 255;
+  if (margin_px > 0) {
+    const int k = 2 * margin_px + 1;
+    cv::dilate(keep, keep, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+  }
+  cv::Mat out = gray.clone();
+  const cv::Scalar level = cv::countNonZero(mask == 255) > 0 ? cv::mean(gray, mask == 255) : cv::mean(gray);
+  out.setTo(level, keep == 0);
+  return out;
+}
+
 }  // namespace servotree::servo

@@ -16,9 +16,11 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
                                 std::to_string(demo.view.rgb.cols) + "x" + std::to_string(demo.view.rgb.rows));
   FrameMatch m;
   const cv::Mat live_gray = flowInputGray(live.rgb);
-  m.flow = flow.compute(demo.gray, live_gray);
+  const cv::Mat demo_gray =
+      params.flatten_background_px >= 0 ? flattenBackground(demo.gray, demo.mask, params.flatten_background_px) : demo.gray;
+  m.flow = flow.compute(demo_gray, live_gray);
   if (params.check_consistency)
-    m.flow_valid = flowConsistencyMask(m.flow, flow.compute(live_gray, demo.gray), params.consistency);
+    m.flow_valid = flowConsistencyMask(m.flow, flow.compute(live_gray, demo_gray), params.consistency);
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();

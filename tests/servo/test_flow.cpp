@@ -6,6 +6,7 @@
 
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_consistency.hpp"
+#include "servotree/servo/flow_image.hpp"
 #include "support/synthetic_scene.hpp"
 
 namespace servotree::servo {
@@ -126,6 +127,26 @@ TEST(ServoFlowConsistency, RenderedOcclusionIsFlagged) {
       }
   EXPECT_GT(visible_ok, 0.9 * visible);  // most visible pixels pass
   EXPECT_LT(cv::countNonZero(mask), mask.total());
+}
+
+}  // namespace
+}  // namespace servotree::servo
+
+namespace servotree::servo {
+namespace {
+
+TEST(ServoFlowImage, FlattenBackgroundKeepsTheObjectAndAMargin) {
+  cv::Mat gray(20, 20, CV_8UC1);
+  cv::randu(gray, 0, 100);
+  cv::Mat mask(20, 20, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(8, 8, 4, 4)) = 255;
+  const cv::Mat flat = flattenBackground(gray, mask, 2);
+  const double level = cv::mean(gray, mask)[0];
+  EXPECT_EQ(flat.at<std::uint8_t>(9, 9), gray.at<std::uint8_t>(9, 9));    // object
+  EXPECT_EQ(flat.at<std::uint8_t>(6, 6), gray.at<std::uint8_t>(6, 6));    // within the margin
+  EXPECT_NEAR(flat.at<std::uint8_t>(5, 5), level, 0.5);                   // beyond it
+  EXPECT_NEAR(flat.at<std::uint8_t>(0, 19), level, 0.5);
+  EXPECT_THROW(flattenBackground(gray, cv::Mat(10, 10, CV_8UC1), 2), std::invalid_argument);
 }
 
 }  // namespace

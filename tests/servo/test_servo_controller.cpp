@@ -1,6 +1,8 @@
 // FlowControl servoing to one keyframe, closed loop in the synthetic scene with a perfect robot:
 // convergence, maximum step, step limit, threshold relaxation, and failures that never claim
 // convergence.
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "servotree/servo/servo_controller.hpp"
@@ -75,6 +77,29 @@ TEST_F(ServoClosedLoop, ConvergesToTheDemoPoseFromADisplacedStart) {
   EXPECT_LT(steps, 20);
   // Once converged it stays converged until reset.
   EXPECT_EQ(servo.step(world_.observe()).status, ServoStatus::Converged);
+}
+
+TEST_F(ServoClosedLoop, SeededDisplacementsUpTo3cmAnd15DegreesConverge) {
+  // The closed-loop protocol, on the synthetic scene: 20 seeded starts within 3 cm
+  // (horizontal), 1 cm (vertical) and 15 degrees of yaw of the demo pose.
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int converged = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    double dx, dy;
+    do {
+      dx = u(rng);
+      dy = u(rng);
+    } while (dx * dx + dy * dy > 1.0);
+    world_.T_base_tcp = demo_pose_ * Eigen::Translation3d(0.03 * dx, 0.03 * dy, 0.01 * u(rng)) *
+                        Eigen::AngleAxisd(15 * kDeg * u(rng), Eigen::Vector3d::UnitZ());
+    KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+    const ServoStep last = run(servo, 60);
+    if (last.status == ServoStatus::Converged && translationError_m(world_.T_base_tcp, demo_pose_) < 2e-3 &&
+        rotationError_rad(world_.T_base_tcp, demo_pose_) < 1.0 * kDeg)
+      ++converged;
+  }
+  EXPECT_GE(converged, 19);  // 95 %
 }
 
 TEST_F(ServoClosedLoop, NeverCommandsMoreThanTheMaximumStep) {

@@ -10,4 +10,10 @@ namespace servotree::servo {
 // returned as is (shared data). Throws std::invalid_argument for other types.
 cv::Mat flowInputGray(const cv::Mat& rgb);
 
+// `gray` with every pixel farther than margin_px from the mask's foreground (255) set to the
+// foreground's mean grey level. Flow from such a demo image is driven by the object alone
+// instead of being pulled towards the background's motion. Throws std::invalid_argument for
+// types or sizes that do not match (CV_8UC1 both).
+cv::Mat flattenBackground(const cv::Mat& gray, const cv::Mat& mask, int margin_px);
+
 }  // namespace servotree::servo

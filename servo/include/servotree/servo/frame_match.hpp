@@ -21,6 +21,9 @@ struct MatchParams {
   CorrespondenceParams correspondences;
   RansacParams ransac;                 // ransac.dof picks 6-DoF or gripper-down 4-DoF
   bool check_consistency = false;      // forward-backward check (a second flow computation)
+  // >= 0: flow from the demo image with its background flattened beyond this margin (pixels)
+  // around the foreground mask (flattenBackground); < 0: the demo image as recorded.
+  int flatten_background_px = -1;
   FlowConsistencyParams consistency;
 };
 
