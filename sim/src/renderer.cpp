@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mesh_builder.hpp"
+#include "servotree/sim/rng.hpp"
 #include "servotree/sim/world.hpp"
 
 namespace servotree::sim {
@@ -48,13 +49,7 @@ uniform float u_ambient;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
 layout(location = 2) out uint o_id;
-float hash(vec3 p) { return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453); }
-float valueNoise(vec3 x) {
-  vec3 i = floor(x); vec3 f = fract(x); f = f * f * (3.0 - 2.0 * f);
-  float n000 = hash(i), n100 = hash(i + vec3(1,0,0)), n010 = hash(i + vec3(0,1,0)), n110 = hash(i + vec3(1,1,0));
-  float n001 = hash(i + vec3(0,0,1)), n101 = hash(i + vec3(1,0,1)), n011 = hash(i + vec3(0,1,1)), n111 = hash(i + vec3(1,1,1));
-  return mix(mix(mix(n000, n100, f.x), mix(n010, n110, f.x), f.y), mix(mix(n001, n101, f.x), mix(n011, n111, f.x), f.y), f.z);
-}
+uniform sampler2D u_noise;  // tileable value noise, precomputed (cheap on a CPU rasteriser)
 void main() {
   vec3 albedo = u_color;
   vec3 q = v_local / u_texture_scale;
@@ -62,7 +57,7 @@ void main() {
     float c = mod(floor(q.x) + floor(q.y) + floor(q.z), 2.0);
     albedo *= 1.0 - u_texture_contrast + 2.0 * u_texture_contrast * c;
   } else if (u_texture == 2) {
-    float n = 0.6 * valueNoise(q) + 0.4 * valueNoise(q * 3.1);
+    float n = texture(u_noise, (q.xy + q.z * vec2(0.37, 0.61)) / 8.0).r;
     albedo *= 1.0 - u_texture_contrast + 2.0 * u_texture_contrast * n;
   }
   vec3 n = normalize(v_normal_base);
@@ -110,7 +105,7 @@ robot::CameraIntrinsics d435Intrinsics(int w, int h, double fx_per_width) {
 struct Renderer::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
-  GLuint program = 0, vao = 0, vbo = 0;
+  GLuint program = 0, vao = 0, vbo = 0, noise_tex = 0;
   struct Part {
     GLint first = 0;
     GLsizei count = 0;
@@ -119,7 +114,7 @@ struct Renderer::Impl {
   std::map<std::pair<int, int>, Target> targets;
   RenderOptions options;
   GLint u_model = -1, u_view, u_projection, u_color, u_texture, u_texture_scale, u_texture_contrast, u_object_id,
-        u_light_count, u_light_dir, u_light_color, u_ambient;
+        u_light_count, u_light_dir, u_light_color, u_ambient, u_noise;
 
   void openDisplay() {
     std::string tried;
@@ -201,6 +196,42 @@ struct Renderer::Impl {
     u_light_dir = loc("u_light_dir");
     u_light_color = loc("u_light_color");
     u_ambient = loc("u_ambient");
+    u_noise = loc("u_noise");
+  }
+
+  // Two octaves of value noise on a 128x128 torus (one texture period = 8 noise cells), fixed seed
+  // so every run renders the same textures.
+  void buildNoiseTexture() {
+    const int n = 128, cells = 8;
+    Rng rng(12345);
+    std::vector<float> lattice(cells * cells * 4);
+    for (auto& v : lattice) v = static_cast<float>(rng.uniform());
+    auto value = [&](double x, double y, int period, int offset) {
+      const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+      double fx = x - x0, fy = y - y0;
+      fx = fx * fx * (3 - 2 * fx);
+      fy = fy * fy * (3 - 2 * fy);
+      auto at = [&](int i, int j) {
+        return lattice[(((j % period) + period) % period * period + ((i % period) + period) % period) + offset];
+      };
+      return (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) + (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
+    };
+    std::vector<std::uint8_t> pixels(n * n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double u = double(i) / n * cells, v = double(j) / n * cells;
+        const double a = value(u, v, cells, 0);
+        const double b = value(2 * u, 2 * v, cells, 0);
+        pixels[j * n + i] = static_cast<std::uint8_t>(std::lround(255 * (0.65 * a + 0.35 * b)));
+      }
+    glGenTextures(1, &noise_tex);
+    glBindTexture(GL_TEXTURE_2D, noise_tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, n, n, 0, GL_RED, GL_UNSIGNED_BYTE, pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   }
 
   void uploadMeshes(const World& world) {
@@ -263,7 +294,11 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     glViewport(0, 0, t.width, t.height);
     glEnable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
+    // Meshes are closed with outward counter-clockwise faces; the row flip in the projection
+    // mirrors the winding, so front faces are clockwise on screen.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW);
     const Eigen::Vector3d bg = options.background.value_or(scene.background);
     const float bg_color[4] = {float(bg.x()), float(bg.y()), float(bg.z()), 1.0f};
     const float zero[4] = {0, 0, 0, 0};
@@ -290,6 +325,9 @@ struct Renderer::Impl {
 
     glUseProgram(program);
     glBindVertexArray(vao);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, noise_tex);
+    glUniform1i(u_noise, 0);
     glUniformMatrix4fv(u_view, 1, GL_FALSE, V.data());
     glUniformMatrix4fv(u_projection, 1, GL_FALSE, P.data());
     const int lights = std::min<int>(4, static_cast<int>(scene.lights.size()));
@@ -349,6 +387,7 @@ struct Renderer::Impl {
         glDeleteTextures(1, &t.id_tex);
         glDeleteRenderbuffers(1, &t.depth_rb);
       }
+      glDeleteTextures(1, &noise_tex);
       glDeleteBuffers(1, &vbo);
       glDeleteVertexArrays(1, &vao);
       glDeleteProgram(program);
@@ -364,6 +403,7 @@ Renderer::Renderer(const World& world, const RenderOptions& options) : impl_(std
   impl_->openDisplay();
   impl_->createContext();
   impl_->buildProgram();
+  impl_->buildNoiseTexture();
   impl_->uploadMeshes(world);
 }
 Renderer::~Renderer() = default;
