@@ -126,7 +126,10 @@ void validateDemonstration(const Demonstration& demo, const std::string& where) 
   }
 }
 
-void saveDemonstration(const Demonstration& demo, const fs::path& dir, bool overwrite) {
+void saveDemonstration(const Demonstration& demo, const fs::path& dir_as_given, bool overwrite) {
+  // "demos/tri_7/" names the same folder as "demos/tri_7".
+  const fs::path dir = dir_as_given.filename().empty() ? dir_as_given.parent_path() : dir_as_given;
+  if (dir.empty()) throw std::runtime_error("saveDemonstration: empty folder name");
   validateDemonstration(demo, dir.string());
   std::error_code ec;
   const bool exists = fs::exists(dir, ec);

@@ -118,6 +118,12 @@ TEST_F(ServoDemoStore, SaveRefusesToOverwriteUnlessAsked) {
   EXPECT_EQ(entries, 1u);
 }
 
+TEST_F(ServoDemoStore, TrailingSlashNamesTheSameFolder) {
+  saveDemonstration(demo_, temp_.path().string() + "/slash/");
+  EXPECT_EQ(loadDemonstration(temp_.path() / "slash").name, "slash");
+  EXPECT_EQ(loadDemonstration(temp_.path().string() + "/slash/").name, "slash");
+}
+
 TEST_F(ServoDemoStore, SaveRejectsMalformedDemoAndWritesNothing) {
   Demonstration bad = makeSmallDemo(10);
   bad.frames[1].depth_m = cv::Mat(24, 32, CV_16UC1, cv::Scalar(0));
