@@ -156,6 +156,22 @@ TEST_F(ServoClosedLoop, MissingObjectNeverConverges) {
   }
 }
 
+TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
+  // A blue block exactly where the demo's yellow one was: geometry fits perfectly, colour not.
+  world_.scene.boxes[0].colour = {40, 90, 230};
+  world_.T_base_tcp = demo_pose_;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  const ServoStep s = servo.step(world_.observe());
+  EXPECT_EQ(s.status, ServoStatus::FitFailed);
+  EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
+  ServoParams no_colour_check;
+  no_colour_check.max_mean_colour_error = 0.0;
+  KeyframeServo geometric(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, no_colour_check);
+  const ServoStep g = geometric.step(world_.observe());  // geometry alone accepts the match
+  EXPECT_TRUE(g.status == ServoStatus::Moving || g.status == ServoStatus::Converged) << g.reason;
+  EXPECT_TRUE(g.T_base_tcp_goal);
+}
+
 TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {
   world_.T_base_tcp = demo_pose_;
   Observation live = world_.observe();

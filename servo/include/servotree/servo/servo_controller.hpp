@@ -28,7 +28,7 @@ struct ServoParams {
   // found (a table where the block was), colour tells them apart. 0 disables the colour check.
   double min_inlier_ratio = 0.25;
   double max_mean_residual_m = 0.0015;
-  double max_mean_colour_error = 50.0;
+  double max_mean_colour_error = 80.0;
   int step_limit = 60;                 // steps per keyframe before giving up
   int relax_after_steps = 20;          // steps at the keyframe's own threshold
   double relax_factor_per_step = 1.05; // then the threshold grows by this per step
@@ -63,7 +63,8 @@ class KeyframeServo {
   KeyframeServo(DemoKeyframe target, double threshold, OpticalFlow& flow, ServoParams params = {});
 
   // One control step. After Converged or Failed, further calls keep returning the same status
-  // until reset().
+  // until reset(). Throws std::invalid_argument if the observation's images do not match its
+  // intrinsics or the keyframe's size.
   ServoStep step(const Observation& live);
   void reset();
 
