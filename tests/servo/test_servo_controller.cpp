@@ -21,6 +21,10 @@ TEST(ServoLoss, FollowsTheFlowControlFormula) {
   EXPECT_NEAR(yawOf(A), 0.01, 1e-12);
   EXPECT_NEAR(servoLoss(A), 100 * 0.005 + 3 * 15 * 0.01 + 50 * 0.006 / 3, 1e-12);
   EXPECT_EQ(servoLoss(Eigen::Isometry3d::Identity()), 0.0);
+  // A tilt (6-DoF mode only) counts too.
+  const Eigen::Isometry3d tilted(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(tiltOf(tilted), 0.01, 1e-12);
+  EXPECT_NEAR(servoLoss(tilted), 45 * 0.01, 1e-9);
 }
 
 TEST(ServoStepLimit, ScalesTranslationAndRotationTogether) {
@@ -100,6 +104,19 @@ TEST_F(ServoClosedLoop, SeededDisplacementsUpTo3cmAnd15DegreesConverge) {
       ++converged;
   }
   EXPECT_GE(converged, 19);  // 95 %
+}
+
+TEST_F(ServoClosedLoop, SixDofModeAlsoRemovesRollAndPitch) {
+  world_.T_base_tcp = demo_pose_ * Eigen::Translation3d(0.01, -0.008, 0.005) *
+                      Eigen::AngleAxisd(3 * kDeg, Eigen::Vector3d(1.0, 0.5, 0.0).normalized()) *
+                      Eigen::AngleAxisd(5 * kDeg, Eigen::Vector3d::UnitZ());
+  ServoParams params;
+  params.match.ransac.dof = FitDof::Full6;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  const ServoStep last = run(servo, 40);
+  ASSERT_EQ(last.status, ServoStatus::Converged) << last.reason;
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
+  EXPECT_LT(rotationError_rad(world_.T_base_tcp, demo_pose_), 1.0 * kDeg);
 }
 
 TEST_F(ServoClosedLoop, NeverCommandsMoreThanTheMaximumStep) {
