@@ -52,9 +52,13 @@ TEST(Recorder, RecordsEveryFrameWithPartsGripperAndForeground) {
       last_part = f.part;
     }
     if (f.part == "insert") {
-      if (insert_frames++ == 0) EXPECT_TRUE(f.gripper_close_command);  // carried from the lift on
+      if (insert_frames++ == 0) {
+        EXPECT_TRUE(f.gripper_close_command);  // carried from the lift on
+      }
       if (!f.gripper_close_command) released = true;
-      if (released) EXPECT_FALSE(f.gripper_close_command);  // one release, no re-grasp
+      if (released) {
+        EXPECT_FALSE(f.gripper_close_command);  // one release, no re-grasp
+      }
     }
   }
   EXPECT_TRUE(released);

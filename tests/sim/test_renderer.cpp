@@ -81,8 +81,9 @@ TEST(Renderer, EveryMaskIdBelongsToTheObjectThatIsThere) {
           const Eigen::Vector2d rel = p.head<2>() - scene.table.center_m;
           EXPECT_LT(std::abs(rel.x()), scene.table.size_m.x() / 2 + 2e-3);
           EXPECT_LT(std::abs(rel.y()), scene.table.size_m.y() / 2 + 2e-3);
-          if (p.z() < -2e-3)
+          if (p.z() < -2e-3) {
             EXPECT_GT(std::max(std::abs(rel.x()) - scene.table.size_m.x() / 2, std::abs(rel.y()) - scene.table.size_m.y() / 2), -2e-3);
+          }
         } else if (id >= kFirstBlockId) {
           const int b = id - kFirstBlockId;
           ASSERT_LT(b, world.blockCount());
@@ -115,7 +116,9 @@ TEST(Renderer, BlocksShowTheirColours) {
     int brightest = 0;
     colour.maxCoeff(&brightest);
     for (int ch = 0; ch < 3; ++ch)
-      if (ch != brightest && colour[ch] < colour[brightest] - 0.3) EXPECT_GT(mean[brightest], mean[ch] + 30) << scene.blocks[b].name;
+      if (ch != brightest && colour[ch] < colour[brightest] - 0.3) {
+        EXPECT_GT(mean[brightest], mean[ch] + 30) << scene.blocks[b].name;
+      }
   }
 }
 
