@@ -1,6 +1,15 @@
 # `cmake --install` puts the engine (library, headers, servotreeConfig.cmake) and the command in
 # the prefix, so plugins can be built out of tree with find_package(servotree).
 include(CMakePackageConfigHelpers)
+# The robotics libraries the command links (not part of the plugin API, so not exported).
+foreach(part robot servo sim)
+  if(TARGET servotree_${part})
+    get_target_property(part_type servotree_${part} TYPE)
+    if(part_type STREQUAL "SHARED_LIBRARY")
+      install(TARGETS servotree_${part} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    endif()
+  endif()
+endforeach()
 set(servotree_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/servotree)
 install(EXPORT servotreeTargets NAMESPACE servotree:: DESTINATION ${servotree_cmake_dir})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/servotreeConfig.cmake.in

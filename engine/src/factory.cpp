@@ -21,8 +21,8 @@ BehaviorTreeFactory::BehaviorTreeFactory()
   subtree.type = NodeType::SubTree;
   subtree.registration_id = "SubTree";
   subtree.description = "Runs the <BehaviorTree> named by ID with a blackboard of its own.";
-  registerBuilder(std::move(subtree), [](const std::string& name, const NodeConfig& config) {
-    return TreeNode::Ptr(new SubTreeNode(name, config));
+  registerBuilder(std::move(subtree), [](const std::string& name, NodeConfig config) {
+    return TreeNode::Ptr(new SubTreeNode(name, std::move(config)));
   });
   registerBuiltinNodes(*this);
   for (const auto& [id, manifest] : manifests_) builtin_ids_.push_back(id);
@@ -47,15 +47,15 @@ void BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
 
 void BehaviorTreeFactory::registerSimpleAction(const std::string& id, SimpleTickFunctor tick, PortsList ports) {
   registerBuilder({NodeType::Action, id, std::move(ports), {}},
-                  [tick](const std::string& name, const NodeConfig& config) {
-                    return TreeNode::Ptr(new SimpleActionNode(name, config, tick));
+                  [tick](const std::string& name, NodeConfig config) {
+                    return TreeNode::Ptr(new SimpleActionNode(name, std::move(config), tick));
                   });
 }
 
 void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, SimpleTickFunctor tick, PortsList ports) {
   registerBuilder({NodeType::Condition, id, std::move(ports), {}},
-                  [tick](const std::string& name, const NodeConfig& config) {
-                    return TreeNode::Ptr(new SimpleConditionNode(name, config, tick));
+                  [tick](const std::string& name, NodeConfig config) {
+                    return TreeNode::Ptr(new SimpleConditionNode(name, std::move(config), tick));
                   });
 }
 

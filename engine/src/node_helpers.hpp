@@ -47,13 +47,14 @@ inline Any runNodeScript(const TreeNode& node, const ScriptFunction& script) {
 }
 
 /// The script of port `port`, parsed again only when its text changed (a {key} may hold a
-/// script that changes between ticks; a literal is parsed once). Empty until load() succeeds.
+/// script that changes between ticks). A literal is parsed once and never read again.
 class PortScript {
  public:
   explicit PortScript(const char* port) : port_(port) {}
 
-  /// Reads the port and parses its text if it differs from the last one. Throws RuntimeError.
+  /// The parsed script, reading the port and parsing its text if it changed. Throws RuntimeError.
   const ScriptFunction& load(const TreeNode& node) {
+    if (literal_) return function_;
     std::string text = node.getInputOrThrow<std::string>(port_);
     if (!function_ || text != text_) {
       function_ = parseNodeScript(node, port_, text);
@@ -66,13 +67,16 @@ class PortScript {
   void loadIfLiteral(const TreeNode& node) {
     const auto& ports = node.config().input_ports;
     auto it = ports.find(port_);
-    if (it == ports.end() || !blackboardKeyOf(it->second, port_)) load(node);
+    if (it != ports.end() && blackboardKeyOf(it->second, port_)) return;
+    load(node);
+    literal_ = true;
   }
 
  private:
   const char* port_;
   std::string text_;
   ScriptFunction function_;
+  bool literal_ = false;
 };
 
 }  // namespace servotree::bt

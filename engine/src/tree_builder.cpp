@@ -3,6 +3,7 @@
 // type, SubTree remapping / _autoremap / literals into the subtree's own blackboard.
 #include "tree_builder.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "servotree/bt/subtree_node.hpp"
@@ -42,13 +43,16 @@ class TreeBuilder {
   TreeNode* instantiate(const TreeDefinition& definition, Blackboard::Ptr blackboard, const std::string& instance_path,
                         std::vector<std::string>& call_stack) {
     const std::size_t index = tree_.addSubtree({definition.id, instance_path, blackboard, {}});
-    const std::string prefix = instance_path.empty() ? "" : instance_path + "/";
-    return buildNode(*definition.element->FirstChildElement(), definition, index, prefix, call_stack);
+    const XMLElement& root = *definition.element->FirstChildElement();
+    const char* root_name = root.Attribute("name");
+    const std::string name = root_name ? root_name : nodeIdOf(root, definition.file);
+    return buildNode(root, definition, index, instance_path.empty() ? name : instance_path + "/" + name, call_stack);
   }
 
  private:
+  /// Builds the node of `element` (and its children) at `path`, unique within the tree.
   TreeNode* buildNode(const XMLElement& element, const TreeDefinition& definition, std::size_t subtree_index,
-                      const std::string& prefix, std::vector<std::string>& call_stack) {
+                      std::string path, std::vector<std::string>& call_stack) {
     const Location where{definition.file, element.GetLineNum()};
     const std::string id = nodeIdOf(element, definition.file);
     Blackboard::Ptr blackboard = tree_.subtrees()[subtree_index].blackboard;
@@ -67,7 +71,7 @@ class TreeBuilder {
     config.line = where.line;
     const char* name_attr = element.Attribute("name");
     const std::string name = name_attr ? name_attr : id;
-    config.path = uniquePath(prefix + name, config.uid);
+    config.path = std::move(path);
 
     const bool is_subtree = id == "SubTree";
     for (auto* attr = element.FirstAttribute(); attr; attr = attr->Next()) {
@@ -99,14 +103,15 @@ class TreeBuilder {
     auto builder = factory_.builders().find(id);
     TreeNode::Ptr node;
     try {
-      node = builder->second(name, config);
+      node = builder->second(name, std::move(config));
     } catch (const TreeLoadError&) {
       throw;
     } catch (const std::exception& e) {
       fail(where, "cannot create node '" + name + "' (" + id + "): " + e.what());
     }
     if (!node) fail(where, "the builder of '" + id + "' returned no node");
-    attachConditions(*node, where);
+    if (!node->config().pre_conditions.empty() || !node->config().post_conditions.empty())
+      attachConditions(*node, where);
     node->attachToTree(tree_.context());
     TreeNode* raw = node.get();
     tree_.subtreeAt(subtree_index).nodes.push_back(std::move(node));
@@ -115,20 +120,28 @@ class TreeBuilder {
       buildSubtree(element, *static_cast<SubTreeNode*>(raw), blackboard, where, call_stack);
       return raw;
     }
-    for (auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
-      TreeNode* child_node = buildNode(*child, definition, subtree_index, raw->fullPath() + "/", call_stack);
-      if (auto* control = dynamic_cast<ControlNode*>(raw)) control->addChild(child_node);
-      else if (auto* decorator = dynamic_cast<DecoratorNode*>(raw)) {
-        if (decorator->child()) fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
-        decorator->setChild(child_node);
-      } else {
-        fail(where, "'" + id + "' is a leaf and cannot have children");
-      }
+    if (!element.FirstChildElement()) {
+      if (raw->type() == NodeType::Decorator) fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
+      if (raw->type() == NodeType::Control) fail(where, "control node '" + name + "' (" + id + ") needs at least one child");
+      return raw;
     }
-    if (auto* decorator = dynamic_cast<DecoratorNode*>(raw); decorator && !decorator->child())
-      fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
-    if (auto* control = dynamic_cast<ControlNode*>(raw); control && control->childrenCount() == 0)
-      fail(where, "control node '" + name + "' (" + id + ") needs at least one child");
+    auto* control = dynamic_cast<ControlNode*>(raw);
+    auto* decorator = control ? nullptr : dynamic_cast<DecoratorNode*>(raw);
+    if (!control && !decorator) fail(where, "'" + id + "' is a leaf and cannot have children");
+    // Sibling paths must differ: a name used twice gets the child's uid appended.
+    std::vector<std::string> sibling_names;
+    for (auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      if (decorator && decorator->child()) fail(where, "decorator '" + name + "' (" + id + ") needs exactly one child");
+      const char* child_name_attr = child->Attribute("name");
+      const std::string child_name = child_name_attr ? child_name_attr : nodeIdOf(*child, definition.file);
+      std::string child_path = raw->fullPath() + "/" + child_name;
+      if (std::find(sibling_names.begin(), sibling_names.end(), child_name) != sibling_names.end())
+        child_path += "::" + std::to_string(next_uid_);
+      sibling_names.push_back(child_name);
+      TreeNode* child_node = buildNode(*child, definition, subtree_index, std::move(child_path), call_stack);
+      if (control) control->addChild(child_node);
+      else decorator->setChild(child_node);
+    }
     return raw;
   }
 
@@ -213,15 +226,15 @@ class TreeBuilder {
   }
 
   static bool readConditionAttribute(NodeConfig& config, const std::string& key, const char* value) {
-    for (std::size_t i = 0; i < config.pre_conditions.size(); ++i) {
+    for (std::size_t i = 0; i < std::size_t(PreCond::COUNT_); ++i) {
       if (key == attributeName(static_cast<PreCond>(i))) {
-        config.pre_conditions[i] = value;
+        config.pre_conditions[static_cast<PreCond>(i)] = value;
         return true;
       }
     }
-    for (std::size_t i = 0; i < config.post_conditions.size(); ++i) {
+    for (std::size_t i = 0; i < std::size_t(PostCond::COUNT_); ++i) {
       if (key == attributeName(static_cast<PostCond>(i))) {
-        config.post_conditions[i] = value;
+        config.post_conditions[static_cast<PostCond>(i)] = value;
         return true;
       }
     }
@@ -240,8 +253,10 @@ class TreeBuilder {
       }
     };
     const NodeConfig& config = node.config();
-    for (std::size_t i = 0; i < pre.size(); ++i) pre[i] = parse(config.pre_conditions[i], attributeName(PreCond(i)));
-    for (std::size_t i = 0; i < post.size(); ++i) post[i] = parse(config.post_conditions[i], attributeName(PostCond(i)));
+    for (const auto& [condition, code] : config.pre_conditions)
+      pre[std::size_t(condition)] = parse(code, attributeName(condition));
+    for (const auto& [condition, code] : config.post_conditions)
+      post[std::size_t(condition)] = parse(code, attributeName(condition));
     node.setConditionScripts(std::move(pre), std::move(post));
   }
 
@@ -250,18 +265,10 @@ class TreeBuilder {
     return next_uid_++;
   }
 
-  std::string uniquePath(const std::string& path, std::uint16_t uid) {
-    if (used_paths_.insert(path).second) return path;
-    std::string unique = path + "::" + std::to_string(uid);
-    used_paths_.insert(unique);
-    return unique;
-  }
-
   const TreeRegistry& registry_;
   const BehaviorTreeFactory& factory_;
   Tree& tree_;
   std::uint16_t next_uid_ = 1;
-  std::set<std::string> used_paths_;
 };
 
 }  // namespace

@@ -14,7 +14,9 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-const std::set<std::string> kExplicitKinds = {"Action", "Condition", "Control", "Decorator"};
+bool isExplicitKind(std::string_view tag) {
+  return tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator";
+}
 
 std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
   std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
@@ -208,10 +210,11 @@ DocumentSummary loadWithStack(TreeRegistry& registry, const BehaviorTreeFactory&
 }  // namespace
 
 std::string nodeIdOf(const XMLElement& element, const std::string& file) {
-  const std::string tag = element.Name();
-  if (!kExplicitKinds.count(tag)) return tag;
+  const char* tag = element.Name();
+  if (!isExplicitKind(tag)) return tag;
   const char* id = element.Attribute("ID");
-  if (!id || !*id) throw TreeLoadError(file, element.GetLineNum(), "<" + tag + "> needs an ID attribute naming the node type");
+  if (!id || !*id)
+    throw TreeLoadError(file, element.GetLineNum(), "<" + std::string(tag) + "> needs an ID attribute naming the node type");
   return id;
 }
 

@@ -87,3 +87,11 @@ TEST(Blackboard, JsonListsKeysWithTypedValues) {
   bb->set("v", std::vector<double>{1.5, 2});
   EXPECT_EQ(bb->toJson(), R"({"flag":true,"n":3,"s":"a\"b","v":[1.5,2],"x":0.5})");
 }
+
+TEST(Blackboard, RealAtTheEdgeOfInt64IsOutOfRangeNotUndefined) {
+  auto bb = Blackboard::create();
+  bb->set("x", 9223372036854775807.0);  // rounds to 2^63, one past the largest int64
+  EXPECT_FALSE(bb->tryGet<long long>("x").has_value());
+  bb->set("y", -9223372036854775808.0);
+  EXPECT_EQ(bb->get<long long>("y"), std::numeric_limits<long long>::min());
+}

@@ -173,6 +173,19 @@ TEST_F(Conditionals, Switch_MatchesRegisteredEnumNames) {
   EXPECT_EQ(node<StubAction>(number_tree, "red").ticks, 1);
 }
 
+TEST_F(Conditionals, Switch_ReadsCaseValuesFromTheBlackboard) {
+  Tree tree = load(R"(<Switch2 variable="{mode}" case_1="{first}" case_2="b"> <Stub name="a"/> <Stub name="b"/> <Stub/> </Switch2>)");
+  auto blackboard = tree.rootBlackboard();
+  blackboard->set("mode", std::string("x"));
+  blackboard->set("first", std::string("x"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  blackboard->set("first", std::string("y"));
+  blackboard->set("mode", std::string("y"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(node<StubAction>(tree, "a").ticks, 2);
+  EXPECT_EQ(node<StubAction>(tree, "b").ticks, 0);
+}
+
 TEST_F(Conditionals, Switch_HaltsTheRunningBranchWhenTheCaseChanges) {
   Tree tree = load(R"(
     <Switch2 variable="{mode}" case_1="a" case_2="b">

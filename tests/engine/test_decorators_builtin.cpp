@@ -3,6 +3,9 @@
 // WaitValueUpdate, as in BehaviorTree.CPP v4.
 #include "test_helpers.hpp"
 
+#include "servotree/bt/actions/always_success_node.hpp"
+#include "servotree/bt/decorators/repeat_node.hpp"
+
 namespace servotree::bt::testing {
 namespace {
 
@@ -61,6 +64,21 @@ TEST_F(Decorators, Repeat_YieldsAndWakesTheTreeBetweenSynchronousCycles) {
   EXPECT_EQ(node<StubAction>(tree, "act").ticks, 1);
   EXPECT_TRUE(tree.sleep(std::chrono::milliseconds(0)));
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
+}
+
+TEST(RepeatOutsideATree, Repeat_LoopsWithinOneTickWhenNothingCanWakeItUp) {
+  // A node built by hand belongs to no tree: it cannot ask to be woken up, so (as in
+  // BehaviorTree.CPP) the synchronous cycles all run in one tick.
+  NodeConfig leaf_config;
+  leaf_config.blackboard = Blackboard::create();
+  NodeConfig repeat_config = leaf_config;
+  repeat_config.input_ports["num_cycles"] = "3";
+  AlwaysSuccessNode leaf("leaf", leaf_config);
+  RepeatNode repeat("repeat", repeat_config);
+  repeat.setChild(&leaf);
+  EXPECT_FALSE(repeat.requiresWakeUp());
+  EXPECT_EQ(repeat.executeTick(), NodeStatus::SUCCESS);
+  EXPECT_EQ(leaf.status(), NodeStatus::IDLE);
 }
 
 TEST_F(Decorators, Repeat_FailsAtTheFirstFailure) {

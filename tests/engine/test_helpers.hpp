@@ -107,11 +107,13 @@ class NodeTest : public ::testing::Test {
     factory.registerNodeType<StubAction>("Stub");
   }
 
-  /// A tree made of `body` as the content of <BehaviorTree ID="Main">.
+  /// A tree made of `body` as the content of a <BehaviorTree>.
   /// `blackboard`: the root blackboard (entries written before loading keep their types).
   Tree load(const std::string& body, Blackboard::Ptr blackboard = Blackboard::create()) {
-    return factory.createTreeFromText("<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
-                                      "<BehaviorTree ID=\"Main\">\n" + body + "\n</BehaviorTree>\n</root>\n",
+    // A new tree ID each time: this factory's createTreeFromText keeps the trees it loaded.
+    const std::string id = "Main" + std::to_string(++loaded_);
+    return factory.createTreeFromText("<root BTCPP_format=\"4\" main_tree_to_execute=\"" + id + "\">\n"
+                                      "<BehaviorTree ID=\"" + id + "\">\n" + body + "\n</BehaviorTree>\n</root>\n",
                                       std::move(blackboard));
   }
 
@@ -127,6 +129,9 @@ class NodeTest : public ::testing::Test {
   }
 
   BehaviorTreeFactory factory;
+
+ private:
+  int loaded_ = 0;
 };
 
 }  // namespace servotree::bt::testing

@@ -164,6 +164,12 @@ TEST(ScriptSyntax, BitwiseOperatorsBindLooserThanArithmetic) {
   EXPECT_DOUBLE_EQ(real("2 | 1 * 4"), 6.0);   // 2 | (1 * 4)
 }
 
+TEST(ScriptSyntax, ConcatenationSharesThePrecedenceOfPlus) {
+  EXPECT_TRUE(truth("'a' .. 'b' == 'ab'"));
+  EXPECT_EQ(run("1 + 2 .. 'x'").stringValue(), "3.000000x");  // (1 + 2) .. 'x'
+  EXPECT_EQ(run("'x' .. 2 * 3").stringValue(), "x6.000000");  // 'x' .. (2 * 3)
+}
+
 TEST(ScriptSyntax, ComparisonsBindLooserThanArithmeticAndBitwise) {
   EXPECT_TRUE(truth("1 + 2 == 3"));
   EXPECT_TRUE(truth("3 == 1 + 2"));

@@ -320,6 +320,19 @@ TEST_F(ScriptValues, CompoundAssignmentsKeepAnIntegerAnInteger) {
   EXPECT_EQ(board_->get<int>("c"), -3);  // unchanged by the failed assignment
 }
 
+TEST_F(ScriptValues, ARealJustOutsideTheInt64RangeIsRefused) {
+  // 9223372036854775807 + 0 is the real 2^63, one past the largest int64 (found by fuzzing:
+  // it used to reach an undefined double-to-integer cast).
+  run("x := 1");
+  EXPECT_EQ(runtimeError("x = 9223372036854775807 + 0"),
+            "script 'x = 9223372036854775807 + 0': at 2: cannot assign the real 9223372036854775808 to 'x', which "
+            "holds an integer (long): out of the range of long");
+  EXPECT_EQ(runtimeError("x = -9223372036854775807 - 1e4"),
+            "script 'x = -9223372036854775807 - 1e4': at 2: cannot assign the real -9223372036854786048 to 'x', "
+            "which holds an integer (long): out of the range of long");
+  EXPECT_EQ(run("x = -9223372036854775807 - 1").integerValue(), INT64_MIN);
+}
+
 TEST_F(ScriptValues, CompoundAssignmentsOnReals) {
   run("d := 1.0; d /= 4");
   EXPECT_DOUBLE_EQ(board_->get<double>("d"), 0.25);
@@ -383,6 +396,18 @@ TEST_F(ScriptValues, AssigningToAnEntryDeclaredWithATypeConvertsToThatType) {
   EXPECT_THROW(run("level := 300"), RuntimeError);
   EXPECT_THROW(run("level := 0 - 1"), RuntimeError);
   EXPECT_EQ(board_->get<int>("level"), 200);
+}
+
+TEST_F(ScriptValues, ANumberAssignedToAnEmptyStringPortEntryIsStoredAsText) {
+  // As a Switch's InputPort<std::string>("variable") declares its entry before any script runs.
+  board_->createEntry("mode", TypeInfo::create<std::string>());
+  EXPECT_EQ(run("mode := 42").stringValue(), "42");
+  EXPECT_EQ(board_->getAny("mode").type(), typeid(std::string));
+  board_->createEntry("ratio", TypeInfo::create<std::string>());
+  EXPECT_EQ(run("ratio := 1.5").stringValue(), "1.500000");  // the text BT.CPP's readers get
+  // Once it holds a string, a number is refused, as in BT.CPP.
+  EXPECT_THROW(run("mode = 7"), RuntimeError);
+  EXPECT_EQ(run("mode = 'seven'").stringValue(), "seven");
 }
 
 TEST_F(ScriptValues, AValueOfAnotherTypeCannotBeAssignedOrComputed) {

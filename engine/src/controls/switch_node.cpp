@@ -42,7 +42,15 @@ bool switchValuesMatch(std::string_view variable, std::string_view case_value, c
 
 SwitchNodeBase::SwitchNodeBase(std::string name, NodeConfig config, std::size_t cases)
     : ControlNode(std::move(name), std::move(config)) {
-  for (std::size_t i = 1; i <= cases; ++i) case_ports_.push_back("case_" + std::to_string(i));
+  const auto& ports = this->config().input_ports;
+  for (std::size_t i = 1; i <= cases; ++i) {
+    case_ports_.push_back("case_" + std::to_string(i));
+    // Cases are nearly always literals: read them once rather than on every tick.
+    std::optional<std::string> literal;
+    if (auto it = ports.find(case_ports_.back()); it != ports.end() && !blackboardKeyOf(it->second, it->first))
+      literal = it->second;
+    case_literals_.push_back(std::move(literal));
+  }
 }
 
 std::size_t SwitchNodeBase::matchingChild() const {
@@ -50,9 +58,13 @@ std::size_t SwitchNodeBase::matchingChild() const {
   // No value for the variable (e.g. the entry is not set yet): the default branch.
   auto variable = getInput<std::string>("variable");
   if (!variable) return default_child;
+  const EnumsTable* enums = config().enums.get();
   for (std::size_t i = 0; i < case_ports_.size(); ++i) {
-    auto value = getInput<std::string>(case_ports_[i]);
-    if (value && switchValuesMatch(*variable, *value, config().enums.get())) return i;
+    if (case_literals_[i]) {
+      if (switchValuesMatch(*variable, *case_literals_[i], enums)) return i;
+    } else if (auto value = getInput<std::string>(case_ports_[i]); value && switchValuesMatch(*variable, *value, enums)) {
+      return i;
+    }
   }
   return default_child;
 }

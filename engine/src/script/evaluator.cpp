@@ -66,8 +66,19 @@ bool tryAs(std::type_index target, const Any& number, Expected<Any>& out) {
   return true;
 }
 
+/// False if the real `value` cannot become an integer of a 64-bit type `target`.
+/// Any's own range check compares with max() converted to double, which rounds up to 2^63
+/// (2^64), so exactly that value would reach an undefined cast; the script keeps it away.
+bool realFits64(double value, std::type_index target) {
+  if (target == typeid(unsigned long) || target == typeid(unsigned long long))
+    return value >= 0.0 && value < 2.0 * kTwoTo63;
+  return value >= -kTwoTo63 && value < kTwoTo63;
+}
+
 /// `number` converted to the arithmetic type `target` (the type an entry already holds).
 Expected<Any> numberAs(std::type_index target, const Any& number, bool integral_target) {
+  if (integral_target && number.kind() == Any::Kind::Real && !realFits64(number.realValue(), target))
+    return unexpected("out of the range of " + demangle(target));
   Expected<Any> out = unexpected("unsupported type");
   if (tryAs<bool>(target, number, out) || tryAs<char>(target, number, out) ||
       tryAs<signed char>(target, number, out) || tryAs<unsigned char>(target, number, out) ||
@@ -412,15 +423,21 @@ class Evaluator {
     Blackboard& board = *env_.blackboard;
     const std::string& key = node.name;
     bool strongly_typed = false;
+    bool string_typed = false;
     Any current;
     if (entry) {
       std::lock_guard<std::mutex> lock(entry->mutex);
       strongly_typed = entry->info.isStronglyTyped();
+      string_typed = entry->info.type() == typeid(std::string);
       current = entry->value;
     }
     // A new entry, or an untyped one without a value: the value fixes the type.
     // An entry declared by a port: the blackboard converts (or refuses) as for any writer.
     if (entry && !strongly_typed && !current.empty()) value = conformToCurrent(node, current, std::move(value));
+    // BT.CPP stores a number as is into a string port's entry that has no value yet (e.g.
+    // Switch's 'variable'), and its readers then see the number as text. Storing that text
+    // gives them the same string and keeps the entry's declared type.
+    if (string_typed && current.empty() && value.isNumber()) value = Any(numberText(value));
     try {
       board.setAny(key, std::move(value), TypeInfo());
     } catch (const std::exception& e) {

@@ -99,9 +99,11 @@ Expected<T> Any::numberAs() const {
       if (!std::isfinite(real_) || std::floor(real_) != real_)
         return unexpected(what + formatReal(real_) + " as " + demangle(typeid(T)) +
                           ": not a whole number");
-      if (real_ < static_cast<double>(Limits::lowest()) || real_ > static_cast<double>(Limits::max()))
+      // max() rounds up when converted to double; 2^digits is the exact exclusive bound.
+      if (real_ < static_cast<double>(Limits::lowest()) || real_ >= std::ldexp(1.0, Limits::digits))
         return unexpected(what + formatReal(real_) + " as " + demangle(typeid(T)) + ": out of range");
-      return static_cast<T>(static_cast<std::int64_t>(real_));
+      if constexpr (std::is_enum_v<T>) return static_cast<T>(static_cast<std::int64_t>(real_));
+      else return static_cast<T>(real_);
     }
     if constexpr (std::is_enum_v<T>) {
       return static_cast<T>(integer_);

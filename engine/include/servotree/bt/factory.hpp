@@ -23,8 +23,8 @@
 
 namespace servotree::bt {
 
-/// Creates one node from its instance name and configuration.
-using NodeBuilder = std::function<TreeNode::Ptr(const std::string& name, const NodeConfig& config)>;
+/// Creates one node from its instance name and configuration (the builder may keep the config).
+using NodeBuilder = std::function<TreeNode::Ptr(const std::string& name, NodeConfig config)>;
 
 namespace detail {
 template <typename T, typename = void>
@@ -65,8 +65,8 @@ class BehaviorTreeFactory {
     manifest.type = detail::nodeTypeOf<T>();
     manifest.registration_id = id;
     if constexpr (detail::HasProvidedPorts<T>::value) manifest.ports = T::providedPorts();
-    registerBuilder(std::move(manifest), [extra...](const std::string& name, const NodeConfig& config) {
-      return TreeNode::Ptr(new T(name, config, extra...));
+    registerBuilder(std::move(manifest), [extra...](const std::string& name, NodeConfig config) {
+      return TreeNode::Ptr(new T(name, std::move(config), extra...));
     });
   }
 

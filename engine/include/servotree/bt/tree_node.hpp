@@ -58,8 +58,8 @@ struct NodeConfig {
   std::string tree_id;  ///< the <BehaviorTree ID> the node's element is in
   std::string file;     ///< the XML file ("<string>" for text), for messages
   int line = 0;         ///< line of the node's element in that file
-  std::array<std::string, std::size_t(PreCond::COUNT_)> pre_conditions;
-  std::array<std::string, std::size_t(PostCond::COUNT_)> post_conditions;
+  std::map<PreCond, std::string> pre_conditions;    ///< script text by condition, as in the XML
+  std::map<PostCond, std::string> post_conditions;
 };
 
 class TreeNode {

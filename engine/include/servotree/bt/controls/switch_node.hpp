@@ -28,7 +28,8 @@ class SwitchNodeBase : public ControlNode {
  private:
   std::size_t matchingChild() const;
 
-  std::vector<std::string> case_ports_;  // "case_1", ...
+  std::vector<std::string> case_ports_;                 // "case_1", ...
+  std::vector<std::optional<std::string>> case_literals_;  // a case's text, unless it is a {key}
   int running_child_ = -1;
 };
 
