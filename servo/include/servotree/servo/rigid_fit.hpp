@@ -1,5 +1,5 @@
 // Least-squares rigid transforms between paired 3-D point sets (no scale): full 6-DoF
-// (Kabsch/Umeyama via SVD) or 4-DoF (translation + rotation about z, for the gripper-down mode).
+// (Kabsch, SVD of the cross-covariance) or 4-DoF (translation + rotation about z, for the gripper-down mode).
 // RANSAC around these is in ransac_fit.hpp.
 #pragma once
 
