@@ -33,7 +33,6 @@ void BM_LoadAndInstantiate(benchmark::State& state) {
   const std::string xml = wideTreeXml();
   BehaviorTreeFactory factory;
   for (auto _ : state) {
-    factory.clearRegisteredBehaviorTrees();
     Tree tree = factory.createTreeFromText(xml);
     benchmark::DoNotOptimize(tree.rootNode());
   }

@@ -35,13 +35,13 @@ void BehaviorTreeFactory::registerBuilder(TreeNodeManifest manifest, NodeBuilder
   if (id.empty()) throw LogicError("registerBuilder: a node type needs a non-empty ID");
   if (manifests_.count(id)) throw LogicError("node type '" + id + "' is already registered");
   if (!builder) throw LogicError("registerBuilder: node type '" + id + "' has no builder");
-  manifests_.emplace(id, std::move(manifest));
-  builders_.emplace(id, std::move(builder));
+  auto stored = manifests_.emplace(id, std::move(manifest)).first;
+  registrations_.emplace(id, Registration{&stored->second, std::move(builder)});
 }
 
 void BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
+  registrations_.erase(id);
   manifests_.erase(id);
-  builders_.erase(id);
   builtin_ids_.erase(std::remove(builtin_ids_.begin(), builtin_ids_.end(), id), builtin_ids_.end());
 }
 
@@ -107,8 +107,9 @@ void BehaviorTreeFactory::clearRegisteredBehaviorTrees() {
   *last_document_ = DocumentSummary();
 }
 
-std::string BehaviorTreeFactory::mainTreeId() const {
-  const DocumentSummary& document = *last_document_;
+namespace {
+/// The tree a document says to run; TreeLoadError if it does not say and has several.
+std::string mainTreeOf(const DocumentSummary& document) {
   if (!document.main_tree.empty()) return document.main_tree;
   if (document.tree_ids.empty())
     throw TreeLoadError(document.file.empty() ? "<factory>" : document.file, document.root_line,
@@ -117,19 +118,25 @@ std::string BehaviorTreeFactory::mainTreeId() const {
                       "the document defines several trees (" + detail::joinNames(document.tree_ids) +
                           ") but <root> has no main_tree_to_execute to say which one to run");
 }
+}  // namespace
+
+std::string BehaviorTreeFactory::mainTreeId() const { return mainTreeOf(*last_document_); }
 
 Tree BehaviorTreeFactory::createTree(const std::string& tree_id, Blackboard::Ptr blackboard) {
   return xml::buildTree(*registry_, *this, tree_id, std::move(blackboard));
 }
 
 Tree BehaviorTreeFactory::createTreeFromFile(const std::filesystem::path& file, Blackboard::Ptr blackboard) {
-  registerBehaviorTreeFromFile(file);
-  return createTree(mainTreeId(), std::move(blackboard));
+  TreeRegistry registry;
+  const DocumentSummary document = xml::loadDocument(registry, *this, xml::readFile(file), file.string(), file.parent_path());
+  return xml::buildTree(registry, *this, mainTreeOf(document), std::move(blackboard));
 }
 
 Tree BehaviorTreeFactory::createTreeFromText(const std::string& xml, Blackboard::Ptr blackboard) {
-  registerBehaviorTreeFromText(xml);
-  return createTree(mainTreeId(), std::move(blackboard));
+  TreeRegistry registry;
+  const DocumentSummary document =
+      xml::loadDocument(registry, *this, xml, "<string>", std::filesystem::current_path());
+  return xml::buildTree(registry, *this, mainTreeOf(document), std::move(blackboard));
 }
 
 }  // namespace servotree::bt

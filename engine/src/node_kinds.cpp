@@ -5,21 +5,9 @@
 #include "servotree/bt/decorator_node.hpp"
 
 namespace servotree::bt {
-namespace {
-NodeStatus requireFinished(const TreeNode& node, NodeStatus status, const char* kind) {
-  if (status == NodeStatus::RUNNING || status == NodeStatus::IDLE)
-    throw LogicError(node.describe() + ": a " + kind + " must return SUCCESS or FAILURE, not " +
-                     std::string(toString(status)));
-  return status;
-}
-}  // namespace
-
-NodeStatus SyncActionNode::executeTick() {
-  return requireFinished(*this, TreeNode::executeTick(), "synchronous action");
-}
-
-NodeStatus ConditionNode::executeTick() {
-  return requireFinished(*this, TreeNode::executeTick(), "condition");
+void detail::throwNotFinished(const TreeNode& node, NodeStatus status, const char* kind) {
+  throw LogicError(node.describe() + ": a " + kind + " must return SUCCESS or FAILURE, not " +
+                   std::string(toString(status)));
 }
 
 NodeStatus StatefulActionNode::tick() {
@@ -56,7 +44,10 @@ void ControlNode::haltChild(std::size_t index) {
 }
 
 void ControlNode::resetChildren() {
-  for (std::size_t i = 0; i < children_.size(); ++i) haltChild(i);
+  for (TreeNode* child : children_) {
+    if (child->status() == NodeStatus::RUNNING) child->haltNode();
+    child->resetStatus();
+  }
 }
 
 NodeStatus DecoratorNode::executeTick() {

@@ -57,9 +57,9 @@ class TreeBuilder {
     const std::string id = nodeIdOf(element, definition.file);
     Blackboard::Ptr blackboard = tree_.subtrees()[subtree_index].blackboard;
 
-    auto manifest_it = factory_.manifests().find(id);
-    if (manifest_it == factory_.manifests().end()) fail(where, "unknown node type '" + id + "'");
-    const TreeNodeManifest& manifest = manifest_it->second;
+    const BehaviorTreeFactory::Registration* registration = factory_.findRegistration(id);
+    if (!registration) fail(where, "unknown node type '" + id + "'");
+    const TreeNodeManifest& manifest = *registration->manifest;
 
     NodeConfig config;
     config.blackboard = blackboard;
@@ -100,14 +100,17 @@ class TreeBuilder {
       }
     }
 
-    auto builder = factory_.builders().find(id);
     TreeNode::Ptr node;
     try {
-      node = builder->second(name, std::move(config));
+      node = registration->builder(name, std::move(config));
     } catch (const TreeLoadError&) {
       throw;
     } catch (const std::exception& e) {
-      fail(where, "cannot create node '" + name + "' (" + id + "): " + e.what());
+      // Node constructors that name themselves (describe()) already carry "FILE:LINE: ".
+      std::string message = e.what();
+      const std::string located = where.file + ":" + std::to_string(where.line) + ": ";
+      if (message.compare(0, located.size(), located) == 0) fail(where, message.substr(located.size()));
+      fail(where, "cannot create node '" + name + "' (" + id + "): " + message);
     }
     if (!node) fail(where, "the builder of '" + id + "' returned no node");
     if (!node->config().pre_conditions.empty() || !node->config().post_conditions.empty())

@@ -55,16 +55,10 @@ void TreeNode::setConditionScripts(std::array<ScriptFunction, std::size_t(PreCon
   for (const auto& s : post_scripts_) has_conditions_ |= bool(s);
 }
 
-void TreeNode::setStatus(NodeStatus new_status) {
-  const NodeStatus previous = status_;
-  status_ = new_status;
-  if (previous != new_status && context_ && !context_->status_observers.empty()) {
-    const auto now = Clock::now();
-    for (auto& [id, callback] : context_->status_observers) callback(now, *this, previous, new_status);
-  }
+void TreeNode::notifyStatusChange(NodeStatus previous, NodeStatus status) {
+  const auto now = Clock::now();
+  for (auto& [id, callback] : context_->status_observers) callback(now, *this, previous, status);
 }
-
-void TreeNode::resetStatus() { setStatus(NodeStatus::IDLE); }
 
 void TreeNode::emitWakeUpSignal() {
   if (context_) context_->wake_up.emit();

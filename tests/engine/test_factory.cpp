@@ -94,3 +94,11 @@ TEST(Factory, ExplicitKindSyntaxIsAccepted) {
       R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Control ID="Sequence"><Action ID="AlwaysSuccess"/></Control></BehaviorTree></root>)");
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
 }
+
+TEST(Factory, CreateTreeFromTextCanLoadTheSameTextTwice) {
+  BehaviorTreeFactory factory;
+  const std::string xml = R"(<root BTCPP_format="4"><BehaviorTree ID="Main"><AlwaysSuccess/></BehaviorTree></root>)";
+  EXPECT_EQ(factory.createTreeFromText(xml).tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_EQ(factory.createTreeFromText(xml).tickWhileRunning(), NodeStatus::SUCCESS);
+  EXPECT_TRUE(factory.registeredBehaviorTrees().empty());
+}

@@ -10,8 +10,10 @@ StatisticsObserver::StatisticsObserver(Tree& tree) {
     entry.path = node.fullPath();
     entry.registration_id = node.registrationName();
   });
+  by_uid_.assign(stats_.empty() ? 0 : stats_.rbegin()->first + 1u, nullptr);
+  for (auto& [uid, entry] : stats_) by_uid_[uid] = &entry;
   ticks_ = tree.subscribeToTicks([this](const TreeNode& node, NodeStatus result, std::chrono::nanoseconds duration) {
-    auto& entry = stats_[node.uid()];
+    auto& entry = *by_uid_[node.uid()];
     entry.ticks++;
     entry.time_in_tick += duration;
     if (result == NodeStatus::SUCCESS) entry.successes++;
@@ -19,7 +21,7 @@ StatisticsObserver::StatisticsObserver(Tree& tree) {
     else if (result == NodeStatus::SKIPPED) entry.skipped++;
   });
   transitions_ = tree.subscribeToStatusChanges(
-      [this](Clock::time_point, const TreeNode& node, NodeStatus, NodeStatus) { stats_[node.uid()].transitions++; });
+      [this](Clock::time_point, const TreeNode& node, NodeStatus, NodeStatus) { by_uid_[node.uid()]->transitions++; });
 }
 
 const StatisticsObserver::NodeStatistics& StatisticsObserver::statistics(const std::string& path) const {

@@ -11,6 +11,11 @@
 
 namespace servotree::bt {
 
+namespace detail {
+/// Throws the LogicError for a synchronous node that returned RUNNING or IDLE.
+[[noreturn]] void throwNotFinished(const TreeNode& node, NodeStatus status, const char* kind);
+}  // namespace detail
+
 class ActionNodeBase : public TreeNode {
  public:
   using TreeNode::TreeNode;
@@ -21,7 +26,12 @@ class ActionNodeBase : public TreeNode {
 class SyncActionNode : public ActionNodeBase {
  public:
   using ActionNodeBase::ActionNodeBase;
-  NodeStatus executeTick() override;
+  NodeStatus executeTick() override {
+    const NodeStatus status = TreeNode::executeTick();
+    if (status == NodeStatus::RUNNING || status == NodeStatus::IDLE)
+      detail::throwNotFinished(*this, status, "synchronous action");
+    return status;
+  }
 
  protected:
   void halt() override { resetStatus(); }
@@ -32,7 +42,12 @@ class ConditionNode : public TreeNode {
  public:
   using TreeNode::TreeNode;
   NodeType type() const override { return NodeType::Condition; }
-  NodeStatus executeTick() override;
+  NodeStatus executeTick() override {
+    const NodeStatus status = TreeNode::executeTick();
+    if (status == NodeStatus::RUNNING || status == NodeStatus::IDLE)
+      detail::throwNotFinished(*this, status, "condition");
+    return status;
+  }
 
  protected:
   void halt() override { resetStatus(); }

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "servotree/bt/action_node.hpp"
@@ -99,7 +100,9 @@ class BehaviorTreeFactory {
 
   /// Instantiates tree `tree_id` with `blackboard` as its root blackboard.
   Tree createTree(const std::string& tree_id, Blackboard::Ptr blackboard = Blackboard::create());
-  /// registerBehaviorTreeFromFile + createTree(main tree).
+  /// Reads one document (and its includes) and instantiates its main tree. The document's
+  /// trees are not registered, so the same text can be loaded again; for subtrees from other
+  /// files, register them and use createTree().
   Tree createTreeFromFile(const std::filesystem::path& file, Blackboard::Ptr blackboard = Blackboard::create());
   Tree createTreeFromText(const std::string& xml, Blackboard::Ptr blackboard = Blackboard::create());
 
@@ -112,11 +115,19 @@ class BehaviorTreeFactory {
 
   // Used by the XML loader.
   const std::shared_ptr<EnumsTable>& enums() const { return enums_; }
-  const std::map<std::string, NodeBuilder>& builders() const { return builders_; }
+  /// A node type's manifest and builder, looked up by ID in one hash probe; null if unknown.
+  struct Registration {
+    const TreeNodeManifest* manifest;
+    NodeBuilder builder;
+  };
+  const Registration* findRegistration(const std::string& id) const {
+    auto it = registrations_.find(id);
+    return it == registrations_.end() ? nullptr : &it->second;
+  }
 
  private:
   std::map<std::string, TreeNodeManifest> manifests_;
-  std::map<std::string, NodeBuilder> builders_;
+  std::unordered_map<std::string, Registration> registrations_;
   std::vector<std::string> builtin_ids_;
   std::shared_ptr<EnumsTable> enums_;
   std::unique_ptr<TreeRegistry> registry_;

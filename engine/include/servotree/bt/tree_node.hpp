@@ -19,11 +19,11 @@
 #include "servotree/bt/ports.hpp"
 #include "servotree/bt/script.hpp"
 #include "servotree/bt/status.hpp"
+#include "servotree/bt/tree_context.hpp"
 
 namespace servotree::bt {
 
 class TreeNode;
-struct TreeContext;
 
 /// Scripts that decide whether a node runs at all (evaluated while it is IDLE, `_while` also
 /// while RUNNING), in the order BehaviorTree.CPP checks them.
@@ -80,7 +80,7 @@ class TreeNode {
 
   NodeStatus status() const { return status_; }
   /// Back to IDLE, telling observers if the status changed.
-  void resetStatus();
+  void resetStatus() { setStatus(NodeStatus::IDLE); }
 
   const std::string& name() const { return name_; }
   const std::string& registrationName() const;
@@ -131,19 +131,26 @@ class TreeNode {
   /// Stop what tick() started; must leave the node (and its children) IDLE.
   virtual void halt() = 0;
   /// Sets the status, telling observers (with a time stamp) only if any listen.
-  void setStatus(NodeStatus new_status);
+  void setStatus(NodeStatus new_status) {
+    const NodeStatus previous = status_;
+    status_ = new_status;
+    if (previous != new_status && context_ && !context_->status_observers.empty())
+      notifyStatusChange(previous, new_status);
+  }
 
  private:
+  void notifyStatusChange(NodeStatus previous, NodeStatus status);
   std::optional<NodeStatus> checkPreConditions();
   void runPostConditions(NodeStatus status);
   Any runScript(const ScriptFunction& script);
   std::string portError(std::string_view port, const std::string& problem) const;
 
+  // The fields every tick touches come first, to share a cache line.
+  NodeStatus status_ = NodeStatus::IDLE;
+  bool has_conditions_ = false;
+  TreeContext* context_ = nullptr;
   std::string name_;
   NodeConfig config_;
-  NodeStatus status_ = NodeStatus::IDLE;
-  TreeContext* context_ = nullptr;
-  bool has_conditions_ = false;
   std::array<ScriptFunction, std::size_t(PreCond::COUNT_)> pre_scripts_;
   std::array<ScriptFunction, std::size_t(PostCond::COUNT_)> post_scripts_;
 };

@@ -7,6 +7,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "servotree/bt/tree.hpp"
 
@@ -36,6 +37,7 @@ class StatisticsObserver {
 
  private:
   std::map<std::uint16_t, NodeStatistics> stats_;
+  std::vector<NodeStatistics*> by_uid_;  // the hot path indexes by uid instead of searching stats_
   ObserverHandle ticks_;
   ObserverHandle transitions_;
 };

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "servotree/bt/tree.hpp"
 
@@ -21,6 +23,8 @@ class TraceFileLogger {
  private:
   std::ofstream out_;
   Clock::time_point start_;
+  std::vector<std::string> node_fields_;  // ',"uid":..,"path":..,"id":..' by uid, made once
+  std::string line_;
   ObserverHandle handle_;
 };
 
