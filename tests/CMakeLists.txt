@@ -10,7 +10,7 @@ function(servotree_add_test name)
   target_compile_definitions(${name} PRIVATE
     SERVOTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SERVOTREE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${name}."
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 

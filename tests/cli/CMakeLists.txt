@@ -6,7 +6,7 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli servotree custom_nodes)
 
 # Installing the engine and building the example plugin out of tree with find_package.
-add_test(NAME cli.OutOfTreePluginBuildsAgainstInstalledEngine
+add_test(NAME test_cli.OutOfTreePluginBuildsAgainstInstalledEngine
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
