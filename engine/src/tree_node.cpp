@@ -73,13 +73,20 @@ Any TreeNode::runScript(const ScriptFunction& script) {
   }
 }
 
+bool TreeNode::evaluateCondition(const ScriptFunction& script, PreCond condition) {
+  const Any value = runScript(script);
+  auto truth = value.tryCast<bool>();
+  if (!truth) throw RuntimeError(describe() + ": " + std::string(attributeName(condition)) + ": " + truth.error());
+  return truth.value();
+}
+
 std::optional<NodeStatus> TreeNode::checkPreConditions() {
   for (std::size_t index = 0; index < pre_scripts_.size(); ++index) {
     const ScriptFunction& script = pre_scripts_[index];
     if (!script) continue;
     const auto condition = static_cast<PreCond>(index);
     if (status_ == NodeStatus::IDLE || status_ == NodeStatus::SKIPPED) {
-      const bool value = runScript(script).cast<bool>();
+      const bool value = evaluateCondition(script, condition);
       if (value) {
         if (condition == PreCond::FAILURE_IF) return NodeStatus::FAILURE;
         if (condition == PreCond::SUCCESS_IF) return NodeStatus::SUCCESS;
@@ -88,7 +95,7 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
         return NodeStatus::SKIPPED;
       }
     } else if (status_ == NodeStatus::RUNNING && condition == PreCond::WHILE_TRUE) {
-      if (!runScript(script).cast<bool>()) {
+      if (!evaluateCondition(script, condition)) {
         haltNode();
         return NodeStatus::SKIPPED;
       }
@@ -121,8 +128,10 @@ NodeStatus TreeNode::executeTick() {
     new_status = tick();
   }
   if (has_conditions_ && isStatusCompleted(new_status)) runPostConditions(new_status);
-  // A skipped node stays IDLE; only its parent learns it was skipped.
+  // A skipped node stays (or goes back to) IDLE; only its parent learns it was skipped. A
+  // control node whose children were all skipped had set itself RUNNING inside tick().
   if (new_status != NodeStatus::SKIPPED) setStatus(new_status);
+  else if (status_ != NodeStatus::IDLE) setStatus(NodeStatus::IDLE);
   return new_status;
 }
 

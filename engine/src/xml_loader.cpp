@@ -67,6 +67,11 @@ void verifyElement(const XMLElement& element, const std::string& file, const Beh
                            : detail::didYouMean(id, keysOf(factory.manifests()));
     throw TreeLoadError(file, line, "unknown node type '" + id + "'" + hint);
   }
+  const std::string tag = element.Name();
+  if (isExplicitKind(tag) && tag != toString(it->second.type))
+    throw TreeLoadError(file, line, "<" + tag + " ID=\"" + id + "\">: '" + id + "' is " +
+                                        (it->second.type == NodeType::Action ? "an " : "a ") +
+                                        std::string(toString(it->second.type)) + " node, not " + tag);
   switch (it->second.type) {
     case NodeType::Action:
     case NodeType::Condition:

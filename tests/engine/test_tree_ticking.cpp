@@ -145,3 +145,24 @@ TEST(Conditions, ScriptRuntimeErrorNamesTheNode) {
         << e.what();
   }
 }
+
+TEST(Conditions, AllSkippedControlNodeGoesBackToIdle) {
+  BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(wrap(R"(<Sequence><AlwaysFailure _skipIf="true"/></Sequence>)"));
+  EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SKIPPED);
+  EXPECT_EQ(tree.rootNode()->status(), NodeStatus::IDLE);
+}
+
+TEST(Conditions, NonBooleanConditionValueNamesNodeAndAttribute) {
+  BehaviorTreeFactory factory;
+  auto tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n  <AlwaysSuccess name=\"x\" _skipIf=\"2\"/>\n"
+      "</BehaviorTree></root>");
+  try {
+    tree.tickWhileRunning();
+    FAIL();
+  } catch (const RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("<string>:2: node 'x' (AlwaysSuccess) in tree 'T': _skipIf: "), std::string::npos)
+        << e.what();
+  }
+}

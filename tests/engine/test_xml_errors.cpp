@@ -230,3 +230,13 @@ TEST(XmlErrors, RawLessThanInsideAttributeIsAccepted) {
       "</BehaviorTree></root>");
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::SUCCESS);
 }
+
+TEST(XmlErrors, ExplicitKindMustMatchTheNodeType) {
+  const std::string error = loadError(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\">\n"
+      "  <Control ID=\"AlwaysSuccess\"/>\n"
+      "</BehaviorTree></root>");
+  EXPECT_NE(error.find("<string>:2: <Control ID=\"AlwaysSuccess\">: 'AlwaysSuccess' is an Action node, not Control"),
+            std::string::npos)
+      << error;
+}

@@ -54,7 +54,7 @@ struct NodeConfig {
   PortsRemapping output_ports;
   const TreeNodeManifest* manifest = nullptr;
   std::uint16_t uid = 0;
-  std::string path;     ///< unique within the tree: "MainTree/Sequence::2/pick"
+  std::string path;     ///< unique within the tree: "job/grasp/pick" (names from the root down)
   std::string tree_id;  ///< the <BehaviorTree ID> the node's element is in
   std::string file;     ///< the XML file ("<string>" for text), for messages
   int line = 0;         ///< line of the node's element in that file
@@ -143,6 +143,7 @@ class TreeNode {
   std::optional<NodeStatus> checkPreConditions();
   void runPostConditions(NodeStatus status);
   Any runScript(const ScriptFunction& script);
+  bool evaluateCondition(const ScriptFunction& script, PreCond condition);
   std::string portError(std::string_view port, const std::string& problem) const;
 
   // The fields every tick touches come first, to share a cache line.
