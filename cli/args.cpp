@@ -1,5 +1,9 @@
 #include "args.hpp"
 
+#include <iostream>
+
+#include "command.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -104,6 +108,20 @@ std::string ArgParser::helpText() const {
   }
   text += "  --help                    show this text\n";
   return text;
+}
+
+std::optional<int> ArgParser::parseOrExit(const std::vector<std::string>& args, const std::string& command) {
+  std::string error;
+  bool help = false;
+  if (!parse(args, error, help)) {
+    std::cerr << command << ": " << error << "\n";
+    return kInvalidInput;
+  }
+  if (help) {
+    std::cout << helpText();
+    return kSuccess;
+  }
+  return std::nullopt;
 }
 
 bool parseLong(const std::string& text, long& value) {

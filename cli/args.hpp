@@ -2,6 +2,7 @@
 // repeatable options and positional arguments, with a generated --help text.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ class ArgParser {
   /// Parses `args`. Returns false with `error` set on bad input; sets `help_requested` on --help.
   bool parse(const std::vector<std::string>& args, std::string& error, bool& help_requested);
   std::string helpText() const;
+
+  /// parse() for a command named `command` ("servotree run"): on bad input prints the error to
+  /// stderr and returns kInvalidInput, on --help prints the help and returns kSuccess; returns
+  /// nothing when the command should go on.
+  std::optional<int> parseOrExit(const std::vector<std::string>& args, const std::string& command);
 
  private:
   struct Spec {

@@ -17,16 +17,7 @@ int listNodes(const std::vector<std::string>& args) {
   parser.repeated("--plugin", &plugins, "LIB.so", "load node types from a plugin");
   parser.flag("--xml", &xml, "write a Groot2 <TreeNodesModel> document");
   parser.flag("--all", &all, "with --xml: include the built-in nodes");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree nodes: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree nodes")) return *exit_code;
   std::unique_ptr<bt::BehaviorTreeFactory> factory;
   try {
     factory = makeFactory(plugins);

@@ -48,16 +48,7 @@ int runTree(const std::vector<std::string>& args) {
   parser.option("--max-ticks", &max_ticks_text, "N", "stop (halting the tree) after N ticks (default: no limit)");
   parser.flag("--log", &log, "print every status change to stderr");
   parser.flag("--stats", &stats, "print per-node statistics to stderr at the end");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree run: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree run")) return *exit_code;
   long period_ms = 0, max_ticks = 0;
   if (!parseLong(period_text, period_ms) || period_ms < 0) {
     std::cerr << "servotree run: --tick-period must be a whole number of milliseconds >= 0, got '" << period_text << "'\n";
@@ -75,6 +66,7 @@ int runTree(const std::vector<std::string>& args) {
     factory = makeFactory(plugins);
     const std::string id = loadTreeFile(*factory, file, tree_id);
     for (const auto& setting : settings) {
+      std::string error;
       if (!applySetting(*blackboard, setting, error)) {
         std::cerr << "servotree run: " << error << "\n";
         return kInvalidInput;

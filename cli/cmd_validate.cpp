@@ -17,16 +17,7 @@ int validateTree(const std::vector<std::string>& args) {
   parser.positional("TREE.xml", &file, "the tree file");
   parser.option("--tree", &tree_id, "ID", "the <BehaviorTree> to check (default: main_tree_to_execute)");
   parser.repeated("--plugin", &plugins, "LIB.so", "load node types from a plugin");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree validate: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree validate")) return *exit_code;
   try {
     auto factory = makeFactory(plugins);
     const std::string id = loadTreeFile(*factory, file, tree_id);

@@ -29,16 +29,7 @@ int runRecord(const std::vector<std::string>& args) {
   parser.option("--video", &video, "FILE.mp4", "also write a video: scene camera and wrist camera side by side");
   parser.flag("--overwrite", &overwrite, "replace an existing demonstration folder");
   parser.flag("--keep-failed", &keep_failed, "save the episode even when the expert failed");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree record: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree record")) return *exit_code;
   std::uint64_t seed = 0;
   int width = 0, height = 0;
   if (object.empty() || out.empty()) {

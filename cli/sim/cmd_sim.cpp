@@ -31,16 +31,7 @@ int snapshot(const std::vector<std::string>& args) {
   parser.option("--resolution", &resolution, "WxH", "image size (default 640x480)");
   parser.flag("--wrist", &wrist, "the wrist camera instead of the scene camera");
   parser.flag("--mask", &mask, "write the object-id mask (ids scaled for viewing) instead of colour");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree sim snapshot: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree sim snapshot")) return *exit_code;
   std::uint64_t seed = 0;
   int width = 0, height = 0;
   if (out.empty()) {
@@ -97,16 +88,7 @@ int expert(const std::vector<std::string>& args) {
   parser.option("--first-seed", &first_text, "S", "first seed (default 0)");
   parser.repeated("--object", &objects, "NAME", "only these blocks (default all)");
   parser.flag("--verbose", &verbose, "print every failure");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree sim expert: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree sim expert")) return *exit_code;
   std::uint64_t seeds = 0, first = 0;
   if (!sim_util::parseSeed(seeds_text, seeds) || seeds == 0 || !sim_util::parseSeed(first_text, first)) {
     std::cerr << "servotree sim expert: --seeds must be a positive integer and --first-seed a non-negative one\n";
