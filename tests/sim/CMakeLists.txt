@@ -12,3 +12,8 @@ if(TARGET servotree AND TARGET servotree_servo)
   add_dependencies(test_sim_cli servotree)
   target_compile_definitions(test_sim_cli PRIVATE SERVOTREE_CLI="$<TARGET_FILE:servotree>")
 endif()
+# Closed-loop servoing through the Robot interface (servo library + simulation).
+if(TARGET servotree_servo)
+  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_sim servotree_servo)
+  target_include_directories(test_servo_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
+endif()

@@ -1,0 +1,190 @@
+// The closed-loop servo check of issue 4 in the simulation: from a demonstration's first servoed
+// keyframe, the TCP displaced by a seeded offset, FlowControl servoing (servo::KeyframeServo)
+// through the Robot interface brings it back; the final TCP error to the keyframe's recorded
+// pose is measured. Header-only so `servotree sim servo-check` and its test share it.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "servotree/robot/pose.hpp"
+#include "servotree/servo/demo.hpp"
+#include "servotree/servo/demo_keyframe.hpp"
+#include "servotree/servo/flow.hpp"
+#include "servotree/servo/keyframes.hpp"
+#include "servotree/servo/observation.hpp"
+#include "servotree/servo/sequence_tracker.hpp"
+#include "servotree/servo/servo_controller.hpp"
+#include "servotree/sim/rng.hpp"
+#include "servotree/sim/sim_robot.hpp"
+#include "servotree/sim/world.hpp"
+
+namespace servotree::cli::sim_util {
+
+/// The robot's observation in the servo library's terms.
+inline servo::Observation toServoObservation(const robot::Observation& o) {
+  servo::Observation s;
+  s.rgb = o.rgb;
+  s.depth_m = o.depth_m;
+  s.intrinsics.fx = o.intrinsics.fx_px;
+  s.intrinsics.fy = o.intrinsics.fy_px;
+  s.intrinsics.cx = o.intrinsics.cx_px;
+  s.intrinsics.cy = o.intrinsics.cy_px;
+  s.intrinsics.width = o.intrinsics.width_px;
+  s.intrinsics.height = o.intrinsics.height_px;
+  s.T_base_tcp = o.T_base_tcp;
+  s.T_tcp_cam = o.T_tcp_cam;
+  return s;
+}
+
+/// The first keyframe the grasp part servoes to (SequenceTracker's plan: the part's first frame).
+inline std::size_t firstServoedKeyframe(const servo::Demonstration& demo, servo::OpticalFlow& flow,
+                                        const std::string& part = "grasp") {
+  const servo::SequenceTracker tracker(demo, part, flow);
+  for (const servo::PlanItem& item : tracker.plan())
+    if (item.kind == servo::PlanItem::Kind::Servo) return item.frame;
+  throw std::invalid_argument("demo '" + demo.name + "' part '" + part + "' has no servoed keyframe");
+}
+
+/// Start displacement of one trial: TCP moved by (dx, dy) in the base plane and turned by dyaw
+/// about the base z axis, each uniform in [-max, max].
+struct TrialOffset {
+  double dx_m = 0, dy_m = 0, dyaw_rad = 0;
+};
+
+/// Seeded, the same on every platform (sim::Rng).
+inline TrialOffset trialOffset(std::uint64_t seed, int trial, double max_offset_m, double max_yaw_rad) {
+  sim::Rng rng(seed * 0x9E3779B97F4A7C15ull + 7919u * static_cast<std::uint64_t>(trial) + 1);
+  TrialOffset o;
+  o.dx_m = rng.uniform(-max_offset_m, max_offset_m);
+  o.dy_m = rng.uniform(-max_offset_m, max_offset_m);
+  o.dyaw_rad = rng.uniform(-max_yaw_rad, max_yaw_rad);
+  return o;
+}
+
+struct TrialParams {
+  double threshold = 0.25;        ///< loss threshold of the keyframe (the tight one, ~2.5 mm)
+  servo::ServoParams servo;       ///< KeyframeServo parameters (step limit, relaxation, ...)
+  int max_advances_per_move = 200;  ///< control periods allowed for one commanded goal
+};
+
+struct TrialResult {
+  bool start_reached = false;     ///< the displaced start pose was reached
+  std::string status;             ///< final servo status ("converged", "failed", ...) or the error
+  std::string reason;             ///< why it failed
+  bool converged = false;
+  int steps = 0;                  ///< KeyframeServo steps (observations servoed on)
+  int fit_failures = 0;           ///< of which had no usable fit
+  int control_periods = 0;        ///< robot advance() calls while servoing
+  double start_error_mm = 0, start_yaw_error_deg = 0;  ///< displacement actually reached
+  double error_mm = NAN;          ///< final |p_tcp - p_demo|
+  double yaw_error_deg = NAN;     ///< final yaw difference (signed)
+  double rotation_error_deg = NAN;  ///< final full rotation distance
+  double last_loss = NAN;         ///< loss of the last fitted correction
+  double block_drift_mm = 0;      ///< how far the target block moved while servoing
+};
+
+inline double yawDifferenceDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return robot::wrapAngle(robot::yawOfGripperDown(a) - robot::yawOfGripperDown(b)) * 180.0 / M_PI;
+}
+
+/// Advances until the last command is reached, blocked or faulted (or the period limit).
+inline robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, int& periods) {
+  robot::MotionReport report;
+  for (int i = 0; i < max_periods; ++i) {
+    report = robot.advance();
+    ++periods;
+    if (report.state != robot::MotionState::kMoving) break;
+  }
+  return report;
+}
+
+/// One trial in a fresh world of the demo's scene and seed. The TCP is commanded (never
+/// placed) to the displaced start, then servoed: observe -> KeyframeServo::step -> command the
+/// goal -> advance until reached, until the servo converges or gives up.
+inline TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo, std::size_t frame,
+                                 const std::string& object, const TrialOffset& offset, servo::OpticalFlow& flow,
+                                 const TrialParams& params = {}) {
+  TrialResult r;
+  sim::World world(scene, demo.scene_seed);
+  sim::SimRobotOptions options;
+  options.image_width_px = demo.intrinsics.width;
+  options.image_height_px = demo.intrinsics.height;
+  sim::SimRobot robot(world, options);
+  const int block = scene.blockIndex(object);
+
+  const Eigen::Isometry3d T_demo = demo.frames.at(frame).T_base_tcp;
+  Eigen::Isometry3d T_start = T_demo;
+  T_start.translation() += Eigen::Vector3d(offset.dx_m, offset.dy_m, 0);
+  T_start.linear() = Eigen::AngleAxisd(offset.dyaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T_demo.linear();
+  int periods = 0;
+  const robot::CommandResult start = robot.commandTcp(robot::TcpTarget::fullPose(T_start));
+  if (!start) {
+    r.status = "start refused";
+    r.reason = start.error;
+    return r;
+  }
+  const robot::MotionReport reached = advanceUntilSettled(robot, params.max_advances_per_move, periods);
+  r.start_reached = reached.state == robot::MotionState::kReached;
+  r.start_error_mm = 1000.0 * (world.T_base_tcp().translation() - T_demo.translation()).norm();
+  r.start_yaw_error_deg = yawDifferenceDeg(world.T_base_tcp(), T_demo);
+  if (!r.start_reached) {
+    r.status = "start not reached";
+    r.reason = reached.message;
+    return r;
+  }
+
+  // Measured from here: the blocks settle onto the table (a fraction of a millimetre) meanwhile.
+  const Eigen::Vector3d block_start = world.blockPose(block).translation();
+  servo::KeyframeServo servo(servo::DemoKeyframe::fromDemo(demo, frame), params.threshold, flow, params.servo);
+  for (;;) {
+    const servo::ServoStep step = servo.step(toServoObservation(robot.observe()));
+    r.steps = step.step;
+    if (step.loss) r.last_loss = *step.loss;
+    if (step.status == servo::ServoStatus::FitFailed) {
+      ++r.fit_failures;
+      robot.advance();  // hold still for one period and observe again
+      ++r.control_periods;
+      continue;
+    }
+    if (step.status == servo::ServoStatus::Failed) {
+      r.status = servo::toString(step.status);
+      r.reason = step.reason;
+      break;
+    }
+    // Moving or Converged: both carry a goal (for Converged, the last small correction).
+    const robot::CommandResult c = robot.commandTcp(robot::TcpTarget::fullPose(*step.T_base_tcp_goal));
+    if (!c) {
+      r.status = "goal refused";
+      r.reason = c.error;
+      break;
+    }
+    const robot::MotionReport m = advanceUntilSettled(robot, params.max_advances_per_move, r.control_periods);
+    if (m.state == robot::MotionState::kFault) {
+      r.status = "robot fault";
+      r.reason = m.message;
+      break;
+    }
+    if (step.status == servo::ServoStatus::Converged) {
+      r.converged = true;
+      r.status = servo::toString(step.status);
+      break;
+    }
+  }
+  const Eigen::Isometry3d T_end = world.T_base_tcp();
+  r.error_mm = 1000.0 * (T_end.translation() - T_demo.translation()).norm();
+  r.yaw_error_deg = yawDifferenceDeg(T_end, T_demo);
+  r.rotation_error_deg = robot::rotationDistance(T_end, T_demo) * 180.0 / M_PI;
+  r.block_drift_mm = 1000.0 * (world.blockPose(block).translation() - block_start).norm();
+  return r;
+}
+
+/// Within the issue's tolerance: converged, and 2 mm / 1 degree of the demo's TCP pose.
+inline bool trialSucceeded(const TrialResult& r, double max_error_mm = 2.0, double max_yaw_deg = 1.0) {
+  return r.converged && r.error_mm <= max_error_mm && std::abs(r.yaw_error_deg) <= max_yaw_deg;
+}
+
+}  // namespace servotree::cli::sim_util
