@@ -60,7 +60,7 @@ std::string jsonNumber(double v) {
 
 int runServoCheck(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", object, trials_text = "50", seed_text = "0", flow_text = "dis",
-              offset_text = "0.03", yaw_text = "15", threshold_text = "0.25", json, resolution = "256x256";
+              offset_text = "0.03", yaw_text = "15", threshold_text = "0.25", keyframe_text, json, resolution = "256x256";
   bool scene_per_trial = false;
   ArgParser parser("servotree sim servo-check --object NAME [options]",
                    "Closed-loop servo check (issue 4): records an expert demonstration of the block, then\n"
@@ -77,6 +77,8 @@ int runServoCheck(const std::vector<std::string>& args) {
   parser.option("--max-offset-m", &offset_text, "M", "largest |dx| and |dy| of the start (default 0.03)");
   parser.option("--max-yaw-deg", &yaw_text, "DEG", "largest |yaw| of the start (default 15)");
   parser.option("--threshold", &threshold_text, "LOSS", "keyframe loss threshold (default 0.25, the tight one)");
+  parser.option("--keyframe", &keyframe_text, "K",
+                "servo to the demo's K-th keyframe (0 = frame 0) instead of the first servoed one");
   parser.option("--resolution", &resolution, "WxH", "wrist camera resolution (default 256x256)");
   parser.flag("--scene-per-trial", &scene_per_trial,
               "trial i uses scene seed N+i and its own demonstration (default: one demo, seed N)");
@@ -91,7 +93,7 @@ int runServoCheck(const std::vector<std::string>& args) {
     std::cout << parser.helpText();
     return kSuccess;
   }
-  std::uint64_t seed = 0, trials = 0;
+  std::uint64_t seed = 0, trials = 0, keyframe = 0;
   double max_offset_m = 0, max_yaw_deg = 0, threshold = 0;
   int width = 0, height = 0;
   if (object.empty()) {
@@ -108,6 +110,10 @@ int runServoCheck(const std::vector<std::string>& args) {
       !parseNumber(threshold_text, threshold) || threshold <= 0) {
     std::cerr << "servotree sim servo-check: --max-offset-m must be in [0, 0.2], --max-yaw-deg in [0, 90] and "
                  "--threshold > 0\n";
+    return kInvalidInput;
+  }
+  if (!keyframe_text.empty() && !sim_util::parseSeed(keyframe_text, keyframe)) {
+    std::cerr << "servotree sim servo-check: --keyframe '" << keyframe_text << "' is not a non-negative integer\n";
     return kInvalidInput;
   }
   if (!sim_util::parseResolution(resolution, width, height)) {
@@ -152,7 +158,16 @@ int runServoCheck(const std::vector<std::string>& args) {
     for (std::uint64_t t = 0; t < trials; ++t) {
       const std::uint64_t scene_seed = scene_per_trial ? seed + t : seed;
       const servo::Demonstration& demo = demoFor(scene_seed);
-      const std::size_t frame = sim_util::firstServoedKeyframe(demo, *flow);
+      std::size_t frame = 0;
+      if (keyframe_text.empty()) {
+        frame = sim_util::firstServoedKeyframe(demo, *flow);
+      } else {
+        const std::vector<std::size_t> keyframes = demo.keyframeIndices();
+        if (keyframe >= keyframes.size())
+          throw std::runtime_error("--keyframe " + keyframe_text + ": demo '" + demo.name + "' has " +
+                                   std::to_string(keyframes.size()) + " keyframes");
+        frame = keyframes[keyframe];
+      }
       const sim_util::TrialOffset offset =
           sim_util::trialOffset(seed, static_cast<int>(t), max_offset_m, max_yaw_deg * M_PI / 180);
       const sim_util::TrialResult r = sim_util::runServoTrial(scene, demo, frame, object, offset, *flow, params);
