@@ -1,4 +1,4 @@
-// `servotree sim servo-check`: the closed-loop servo check of issue 4 in the simulation. Records
+// `servotree sim servo-check`: the closed-loop servo check in the simulation. Records
 // an expert demonstration, then per seeded trial starts the TCP displaced from the demo's first
 // servoed keyframe and servoes back through the Robot interface; reports the success rate within
 // 2 mm / 1 degree, the median number of steps and the errors.
@@ -63,7 +63,7 @@ int runServoCheck(const std::vector<std::string>& args) {
               offset_text = "0.03", yaw_text = "15", threshold_text = "0.25", keyframe_text, json, resolution = "256x256";
   bool scene_per_trial = false;
   ArgParser parser("servotree sim servo-check --object NAME [options]",
-                   "Closed-loop servo check (issue 4): records an expert demonstration of the block, then\n"
+                   "Closed-loop servo check: records an expert demonstration of the block, then\n"
                    "per trial commands the TCP to the demo's first servoed keyframe displaced by a seeded\n"
                    "offset and servoes back (observe, KeyframeServo step, command the TCP, advance until\n"
                    "reached). A trial succeeds when the servo converged within 2 mm and 1 degree of the\n"
@@ -83,16 +83,7 @@ int runServoCheck(const std::vector<std::string>& args) {
   parser.flag("--scene-per-trial", &scene_per_trial,
               "trial i uses scene seed N+i and its own demonstration (default: one demo, seed N)");
   parser.option("--json", &json, "FILE", "also write every trial and the summary as JSON");
-  std::string error;
-  bool help = false;
-  if (!parser.parse(args, error, help)) {
-    std::cerr << "servotree sim servo-check: " << error << "\n";
-    return kInvalidInput;
-  }
-  if (help) {
-    std::cout << parser.helpText();
-    return kSuccess;
-  }
+  if (auto exit_code = parser.parseOrExit(args, "servotree sim servo-check")) return *exit_code;
   std::uint64_t seed = 0, trials = 0, keyframe = 0;
   double max_offset_m = 0, max_yaw_deg = 0, threshold = 0;
   int width = 0, height = 0;
@@ -238,7 +229,7 @@ int runServoCheck(const std::vector<std::string>& args) {
 }
 
 const bool registered = registerCommand(
-    {"sim servo-check", "closed-loop servo check in the simulation (issue 4): rate within 2 mm / 1 deg",
+    {"sim servo-check", "closed-loop servo check: success rate within 2 mm / 1 deg",
      &runServoCheck});
 
 }  // namespace

@@ -18,7 +18,8 @@ namespace {
 
 const char* kSimUsage =
     "usage: servotree sim snapshot --scene NAME --seed N --out FILE.png [--resolution WxH] [--wrist]\n"
-    "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]...\n";
+    "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]...\n"
+    "       servotree sim servo-check --object NAME [--trials N] [--seed N] [--flow SPEC] ...\n";
 
 int snapshot(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", seed_text = "0", out, resolution = "640x480";
@@ -146,7 +147,7 @@ int runSim(const std::vector<std::string>& args) {
 }
 
 const bool registered =
-    registerCommand({"sim", "simulation tools: scene snapshots, expert success rates", &runSim});
+    registerCommand({"sim", "simulation tools: scene snapshots, expert success rates, servo checks", &runSim});
 
 }  // namespace
 }  // namespace servotree::cli

@@ -1,4 +1,4 @@
-// The closed-loop servo check of issue 4 in the simulation: from a demonstration's first servoed
+// The closed-loop servo check in the simulation: from a demonstration's first servoed
 // keyframe, the TCP displaced by a seeded offset, FlowControl servoing (servo::KeyframeServo)
 // through the Robot interface brings it back; the final TCP error to the keyframe's recorded
 // pose is measured. Header-only so `servotree sim servo-check` and its test share it.

@@ -1,4 +1,4 @@
-// Closed-loop servoing in the simulation (issue 4): from a recorded demonstration's first servoed
+// Closed-loop servoing in the simulation: from a recorded demonstration's first servoed
 // keyframe (and from the keyframe above the block), the TCP displaced by up to 3 cm and 15
 // degrees of yaw, KeyframeServo through the Robot interface brings it back within 2 mm and 1
 // degree. A handful of trials; the 50-trial figures come from `servotree sim servo-check`
