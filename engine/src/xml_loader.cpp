@@ -84,9 +84,17 @@ void verifyElement(const XMLElement& element, const std::string& file, const Beh
         throw TreeLoadError(file, line, "decorator '" + id + "' needs exactly one child, it has " +
                                             std::to_string(children));
       break;
-    case NodeType::Control:
-      if (children == 0) throw TreeLoadError(file, line, "control node '" + id + "' needs at least one child");
+    case NodeType::Control: {
+      const int min = it->second.min_children, max = it->second.max_children;
+      if (children < min || (max >= 0 && children > max)) {
+        const std::string wanted = min == max       ? "exactly " + std::to_string(min)
+                                   : max < 0        ? "at least " + std::to_string(min)
+                                                    : std::to_string(min) + " to " + std::to_string(max);
+        throw TreeLoadError(file, line, "control node '" + id + "' needs " + wanted + (min == 1 && max < 0 ? " child" : " children") +
+                                            ", it has " + std::to_string(children));
+      }
       break;
+    }
     default: break;
   }
   for (auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement())

@@ -54,11 +54,14 @@ TEST_F(Conditionals, IfThenElse_HaltHaltsTheRunningBranchAndStartsAgainWithTheCo
   EXPECT_EQ(node<StubAction>(tree, "cond").ticks, 2);
 }
 
-TEST_F(Conditionals, IfThenElse_WrongNumberOfChildrenIsALogicError) {
-  Tree one = load(R"(<IfThenElse name="ite"> <AlwaysSuccess/> </IfThenElse>)");
-  EXPECT_TRUE(Contains(SERVOTREE_ERROR_OF(one.tickOnce()), "'ite'"));
-  Tree four = load(R"(<IfThenElse> <AlwaysSuccess/> <Stub/> <Stub/> <Stub/> </IfThenElse>)");
-  EXPECT_THROW(four.tickOnce(), LogicError);
+TEST_F(Conditionals, IfThenElse_WrongNumberOfChildrenFailsAtLoad) {
+  try {
+    load(R"(<IfThenElse name="ite"> <AlwaysSuccess/> </IfThenElse>)");
+    FAIL() << "expected a load error";
+  } catch (const TreeLoadError& e) {
+    EXPECT_TRUE(Contains(e.what(), "'IfThenElse' needs 2 to 3 children, it has 1")) << e.what();
+  }
+  EXPECT_THROW(load(R"(<IfThenElse> <AlwaysSuccess/> <Stub/> <Stub/> <Stub/> </IfThenElse>)"), TreeLoadError);
 }
 
 TEST_F(Conditionals, IfThenElse_SkippedConditionIsALogicError) {
@@ -104,9 +107,8 @@ TEST_F(Conditionals, WhileDoElse_ReturnsWhatTheBranchReturnsAndResetsChildren) {
   EXPECT_EQ(node(tree, "do").status(), NodeStatus::IDLE);
 }
 
-TEST_F(Conditionals, WhileDoElse_WrongNumberOfChildrenIsALogicError) {
-  Tree tree = load(R"(<WhileDoElse> <AlwaysSuccess/> </WhileDoElse>)");
-  EXPECT_THROW(tree.tickOnce(), LogicError);
+TEST_F(Conditionals, WhileDoElse_WrongNumberOfChildrenFailsAtLoad) {
+  EXPECT_THROW(load(R"(<WhileDoElse> <AlwaysSuccess/> </WhileDoElse>)"), TreeLoadError);
 }
 
 TEST_F(Conditionals, Switch_TicksTheChildOfTheMatchingCase) {
@@ -199,11 +201,13 @@ TEST_F(Conditionals, Switch_HaltsTheRunningBranchWhenTheCaseChanges) {
   EXPECT_EQ(node<CountingAction>(tree, "b").starts, 1);
 }
 
-TEST_F(Conditionals, Switch_WrongNumberOfChildrenIsALogicError) {
-  Tree tree = load(R"(<Switch2 name="sw" variable="a" case_1="a" case_2="b"> <Stub/> <Stub/> </Switch2>)");
-  const std::string error = SERVOTREE_ERROR_OF(tree.tickOnce());
-  EXPECT_TRUE(Contains(error, "'sw'"));
-  EXPECT_TRUE(Contains(error, "3 children"));
+TEST_F(Conditionals, Switch_WrongNumberOfChildrenFailsAtLoad) {
+  try {
+    load(R"(<Switch2 name="sw" variable="a" case_1="a" case_2="b"> <Stub/> <Stub/> </Switch2>)");
+    FAIL() << "expected a load error";
+  } catch (const TreeLoadError& e) {
+    EXPECT_TRUE(Contains(e.what(), "'Switch2' needs exactly 3 children, it has 2")) << e.what();
+  }
 }
 
 TEST(SwitchValues, MatchAsTextIntegersEnumsOrRealsWithinFloatEpsilon) {

@@ -240,3 +240,18 @@ TEST(XmlErrors, ExplicitKindMustMatchTheNodeType) {
             std::string::npos)
       << error;
 }
+
+TEST(XmlErrors, ControlNodesWithAFixedNumberOfChildrenAreCheckedAtLoad) {
+  EXPECT_NE(loadError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\">\n"
+                      "  <IfThenElse><AlwaysSuccess/></IfThenElse>\n</BehaviorTree></root>")
+                .find("<string>:2: control node 'IfThenElse' needs 2 to 3 children, it has 1"),
+            std::string::npos);
+  EXPECT_NE(loadError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\">\n"
+                      "  <Switch2 variable=\"1\" case_1=\"1\" case_2=\"2\"><AlwaysSuccess/><AlwaysSuccess/></Switch2>\n"
+                      "</BehaviorTree></root>")
+                .find("<string>:2: control node 'Switch2' needs exactly 3 children, it has 2"),
+            std::string::npos);
+  EXPECT_NE(loadError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\">\n  <Sequence/>\n</BehaviorTree></root>")
+                .find("<string>:2: control node 'Sequence' needs at least 1 child, it has 0"),
+            std::string::npos);
+}

@@ -32,6 +32,10 @@ template <typename T, typename = void>
 struct HasProvidedPorts : std::false_type {};
 template <typename T>
 struct HasProvidedPorts<T, std::void_t<decltype(T::providedPorts())>> : std::true_type {};
+template <typename T, typename = void>
+struct HasChildrenRange : std::false_type {};
+template <typename T>
+struct HasChildrenRange<T, std::void_t<decltype(T::childrenRange())>> : std::true_type {};
 template <typename T>
 NodeType nodeTypeOf() {
   if constexpr (std::is_base_of_v<ConditionNode, T>) return NodeType::Condition;
@@ -58,7 +62,8 @@ class BehaviorTreeFactory {
   void unregisterBuilder(const std::string& id);
 
   /// Registers T (constructible from (name, config, extra...)); its ports come from
-  /// T::providedPorts() if T has one.
+  /// T::providedPorts() if T has one, and a control node's allowed number of children from
+  /// T::childrenRange() ({min, max}, max -1 for no limit) if it has one.
   template <typename T, typename... ExtraArgs>
   void registerNodeType(const std::string& id, ExtraArgs... extra) {
     static_assert(std::is_base_of_v<TreeNode, T>, "registerNodeType: T must derive from TreeNode");
@@ -66,6 +71,10 @@ class BehaviorTreeFactory {
     manifest.type = detail::nodeTypeOf<T>();
     manifest.registration_id = id;
     if constexpr (detail::HasProvidedPorts<T>::value) manifest.ports = T::providedPorts();
+    if constexpr (detail::HasChildrenRange<T>::value) {
+      manifest.min_children = T::childrenRange().first;
+      manifest.max_children = T::childrenRange().second;
+    }
     registerBuilder(std::move(manifest), [extra...](const std::string& name, NodeConfig config) {
       return TreeNode::Ptr(new T(name, std::move(config), extra...));
     });

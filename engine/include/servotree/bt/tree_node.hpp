@@ -44,6 +44,10 @@ struct TreeNodeManifest {
   std::string registration_id;
   PortsList ports;
   std::string description;
+  /// How many children a control node accepts (from T::childrenRange(), if it has one);
+  /// checked when a tree is loaded. max -1: no upper limit.
+  int min_children = 1;
+  int max_children = -1;
 };
 
 /// Everything the factory hands a node when it creates it.

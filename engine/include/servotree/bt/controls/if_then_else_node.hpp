@@ -3,6 +3,8 @@
 // while the chosen branch is RUNNING (see WhileDoElse for that).
 #pragma once
 
+#include <utility>
+
 #include "servotree/bt/control_node.hpp"
 
 namespace servotree::bt {
@@ -10,6 +12,8 @@ namespace servotree::bt {
 class IfThenElseNode : public ControlNode {
  public:
   using ControlNode::ControlNode;
+  /// The condition, the "then" branch and an optional "else" branch.
+  static constexpr std::pair<int, int> childrenRange() { return {2, 3}; }
 
  protected:
   NodeStatus tick() override;

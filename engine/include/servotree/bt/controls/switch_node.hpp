@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "servotree/bt/control_node.hpp"
@@ -37,6 +38,9 @@ template <std::size_t NUM_CASES>
 class SwitchNode : public SwitchNodeBase {
  public:
   SwitchNode(std::string name, NodeConfig config) : SwitchNodeBase(std::move(name), std::move(config), NUM_CASES) {}
+
+  /// One child per case, then the default.
+  static constexpr std::pair<int, int> childrenRange() { return {NUM_CASES + 1, NUM_CASES + 1}; }
 
   static PortsList providedPorts() {
     PortsList ports;
