@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "robot_to_servo.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/keyframes.hpp"
 #include "servotree/sim/recorder.hpp"
@@ -18,12 +19,7 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
   demo.task = rec.scene;
   demo.scene_seed = rec.seed;
   demo.target_object = rec.object;
-  demo.intrinsics.fx = rec.intrinsics.fx_px;
-  demo.intrinsics.fy = rec.intrinsics.fy_px;
-  demo.intrinsics.cx = rec.intrinsics.cx_px;
-  demo.intrinsics.cy = rec.intrinsics.cy_px;
-  demo.intrinsics.width = rec.intrinsics.width_px;
-  demo.intrinsics.height = rec.intrinsics.height_px;
+  demo.intrinsics = toServoIntrinsics(rec.intrinsics);
   demo.T_tcp_cam = rec.T_tcp_cam;
   for (const sim::RecordedFrame& f : rec.frames) {
     servo::DemoFrame d;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "robot_to_servo.hpp"
 #include "servotree/robot/pose.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/demo_keyframe.hpp"
@@ -23,22 +24,6 @@
 #include "servotree/sim/world.hpp"
 
 namespace servotree::cli::sim_util {
-
-/// The robot's observation in the servo library's terms.
-inline servo::Observation toServoObservation(const robot::Observation& o) {
-  servo::Observation s;
-  s.rgb = o.rgb;
-  s.depth_m = o.depth_m;
-  s.intrinsics.fx = o.intrinsics.fx_px;
-  s.intrinsics.fy = o.intrinsics.fy_px;
-  s.intrinsics.cx = o.intrinsics.cx_px;
-  s.intrinsics.cy = o.intrinsics.cy_px;
-  s.intrinsics.width = o.intrinsics.width_px;
-  s.intrinsics.height = o.intrinsics.height_px;
-  s.T_base_tcp = o.T_base_tcp;
-  s.T_tcp_cam = o.T_tcp_cam;
-  return s;
-}
 
 /// The first keyframe the grasp part servoes to (SequenceTracker's plan: the part's first frame).
 inline std::size_t firstServoedKeyframe(const servo::Demonstration& demo, servo::OpticalFlow& flow,
