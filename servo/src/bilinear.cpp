@@ -48,32 +48,30 @@ std::optional<double> sampleDepthBilinear(const cv::Mat& depth_m, double u, doub
   return sum;
 }
 
-std::optional<Eigen::Vector3f> sampleColourBilinear(const cv::Mat& rgb, double u, double v) {
-  if (!insideForBilinear(rgb, u, v)) return std::nullopt;
-  const Corner c = corner(rgb, u, v);
+namespace {
+/// Bilinear interpolation of an N-channel pixel of type Pixel (colour or flow) at (u, v).
+template <typename Pixel, int N>
+std::optional<Eigen::Matrix<float, N, 1>> sampleChannelsBilinear(const cv::Mat& image, double u, double v) {
+  if (!insideForBilinear(image, u, v)) return std::nullopt;
+  const Corner c = corner(image, u, v);
   const float a = static_cast<float>(c.a), b = static_cast<float>(c.b);
-  const cv::Vec3b& p00 = rgb.at<cv::Vec3b>(c.v0, c.u0);
-  const cv::Vec3b& p10 = rgb.at<cv::Vec3b>(c.v0, c.u0 + 1);
-  const cv::Vec3b& p01 = rgb.at<cv::Vec3b>(c.v0 + 1, c.u0);
-  const cv::Vec3b& p11 = rgb.at<cv::Vec3b>(c.v0 + 1, c.u0 + 1);
-  Eigen::Vector3f out;
-  for (int k = 0; k < 3; ++k)
+  const Pixel& p00 = image.at<Pixel>(c.v0, c.u0);
+  const Pixel& p10 = image.at<Pixel>(c.v0, c.u0 + 1);
+  const Pixel& p01 = image.at<Pixel>(c.v0 + 1, c.u0);
+  const Pixel& p11 = image.at<Pixel>(c.v0 + 1, c.u0 + 1);
+  Eigen::Matrix<float, N, 1> out;
+  for (int k = 0; k < N; ++k)
     out[k] = (1 - a) * (1 - b) * p00[k] + a * (1 - b) * p10[k] + (1 - a) * b * p01[k] + a * b * p11[k];
   return out;
 }
+}  // namespace
+
+std::optional<Eigen::Vector3f> sampleColourBilinear(const cv::Mat& rgb, double u, double v) {
+  return sampleChannelsBilinear<cv::Vec3b, 3>(rgb, u, v);
+}
 
 std::optional<Eigen::Vector2f> sampleFlowBilinear(const cv::Mat& flow, double u, double v) {
-  if (!insideForBilinear(flow, u, v)) return std::nullopt;
-  const Corner c = corner(flow, u, v);
-  const float a = static_cast<float>(c.a), b = static_cast<float>(c.b);
-  const cv::Vec2f& p00 = flow.at<cv::Vec2f>(c.v0, c.u0);
-  const cv::Vec2f& p10 = flow.at<cv::Vec2f>(c.v0, c.u0 + 1);
-  const cv::Vec2f& p01 = flow.at<cv::Vec2f>(c.v0 + 1, c.u0);
-  const cv::Vec2f& p11 = flow.at<cv::Vec2f>(c.v0 + 1, c.u0 + 1);
-  Eigen::Vector2f out;
-  for (int k = 0; k < 2; ++k)
-    out[k] = (1 - a) * (1 - b) * p00[k] + a * (1 - b) * p10[k] + (1 - a) * b * p01[k] + a * b * p11[k];
-  return out;
+  return sampleChannelsBilinear<cv::Vec2f, 2>(flow, u, v);
 }
 
 }  // namespace servotree::servo
