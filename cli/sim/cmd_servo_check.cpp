@@ -60,7 +60,7 @@ std::string jsonNumber(double v) {
 
 int runServoCheck(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", object, trials_text = "50", seed_text = "0", flow_text = "dis",
-              offset_text = "0.03", yaw_text = "15", threshold_text = "0.25", keyframe_text, json, resolution = "256x256";
+              offset_text = "0.03", yaw_text = "15", threshold_text = "0.15", keyframe_text, json, resolution = "256x256";
   bool scene_per_trial = false;
   ArgParser parser("servotree sim servo-check --object NAME [options]",
                    "Closed-loop servo check: records an expert demonstration of the block, then\n"
@@ -76,7 +76,7 @@ int runServoCheck(const std::vector<std::string>& args) {
   parser.option("--flow", &flow_text, "SPEC", "optical flow, e.g. dis:preset=fast (default dis, preset medium)");
   parser.option("--max-offset-m", &offset_text, "M", "largest |dx| and |dy| of the start (default 0.03)");
   parser.option("--max-yaw-deg", &yaw_text, "DEG", "largest |yaw| of the start (default 15)");
-  parser.option("--threshold", &threshold_text, "LOSS", "keyframe loss threshold (default 0.25, the tight one)");
+  parser.option("--threshold", &threshold_text, "LOSS", "keyframe loss threshold (default 0.15, the tight one: about 1.5 mm)");
   parser.option("--keyframe", &keyframe_text, "K",
                 "servo to the demo's K-th keyframe (0 = frame 0) instead of the first servoed one");
   parser.option("--resolution", &resolution, "WxH", "wrist camera resolution (default 256x256)");

@@ -51,7 +51,7 @@ inline TrialOffset trialOffset(std::uint64_t seed, int trial, double max_offset_
 }
 
 struct TrialParams {
-  double threshold = 0.25;        ///< loss threshold of the keyframe (the tight one, ~2.5 mm)
+  double threshold = 0.15;        ///< loss threshold of the keyframe (the tight one, ~1.5 mm)
   servo::ServoParams servo;       ///< KeyframeServo parameters (step limit, relaxation, ...)
   int max_advances_per_move = 200;  ///< control periods allowed for one commanded goal
 };

@@ -1,9 +1,4 @@
 // The OpenCV optical-flow backends behind OpticalFlow, and their parameter parsing.
-#include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -13,85 +8,13 @@
 
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_image.hpp"
+#include "flow_params.hpp"
 
 namespace servotree::servo {
 
 namespace {
 
-// Reads a backend's parameters, rejecting unknown names and out-of-range values.
-class ParamReader {
- public:
-  ParamReader(const FlowSpec& spec, std::vector<std::string> known) : spec_(spec) {
-    for (const auto& [key, value] : spec.params) {
-      (void)value;
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        throw std::invalid_argument("flow backend '" + spec.backend + "': unknown parameter '" + key +
-                                    "' (known: " + (list.empty() ? "none" : list) + ")");
-      }
-    }
-  }
-
-  double real(const std::string& key, double fallback, double min, double max) const {
-    auto it = spec_.params.find(key);
-    if (it == spec_.params.end()) return fallback;
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(it->second.c_str(), &end);
-    if (end == it->second.c_str() || *end != '\0' || errno != 0 || !std::isfinite(value))
-      fail(key, "'" + it->second + "' is not a number");
-    if (value < min || value > max)
-      fail(key, it->second + " is out of range [" + num(min) + ", " + num(max) + "]");
-    return value;
-  }
-
-  int integer(const std::string& key, int fallback, int min, int max) const {
-    auto it = spec_.params.find(key);
-    if (it == spec_.params.end()) return fallback;
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(it->second.c_str(), &end, 10);
-    if (end == it->second.c_str() || *end != '\0' || errno != 0)
-      fail(key, "'" + it->second + "' is not an integer");
-    if (value < min || value > max)
-      fail(key, it->second + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    return static_cast<int>(value);
-  }
-
-  bool flag(const std::string& key, bool fallback) const {
-    auto it = spec_.params.find(key);
-    if (it == spec_.params.end()) return fallback;
-    if (it->second == "true" || it->second == "1") return true;
-    if (it->second == "false" || it->second == "0") return false;
-    fail(key, "'" + it->second + "' is not true or false");
-  }
-
-  std::string choice(const std::string& key, const std::string& fallback,
-                     const std::vector<std::string>& options) const {
-    auto it = spec_.params.find(key);
-    if (it == spec_.params.end()) return fallback;
-    if (std::find(options.begin(), options.end(), it->second) == options.end()) {
-      std::string list;
-      for (const std::string& o : options) list += (list.empty() ? "" : ", ") + o;
-      fail(key, "'" + it->second + "' is not one of " + list);
-    }
-    return it->second;
-  }
-
-  bool has(const std::string& key) const { return spec_.params.count(key) != 0; }
-
- private:
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::invalid_argument("flow backend '" + spec_.backend + "': parameter '" + key + "': " + what);
-  }
-  static std::string num(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-  }
-  const FlowSpec& spec_;
-};
+using detail::ParamReader;
 
 cv::Mat toGray(const cv::Mat& image) { return flowInputGray(image); }
 
@@ -134,31 +57,6 @@ class RlofFlow : public OpticalFlow {
   }
   cv::Ptr<cv::DenseOpticalFlow> algorithm_;
 };
-
-std::unique_ptr<OpticalFlow> makeDis(const FlowSpec& spec) {
-  const ParamReader p(spec, {"preset", "finest_scale", "patch_size", "patch_stride", "gradient_iterations",
-                             "refinement_iterations", "alpha", "delta", "gamma", "mean_normalization",
-                             "spatial_propagation"});
-  const std::string preset = p.choice("preset", "medium", {"ultrafast", "fast", "medium"});
-  const int preset_id = preset == "ultrafast" ? cv::DISOpticalFlow::PRESET_ULTRAFAST
-                      : preset == "medium"    ? cv::DISOpticalFlow::PRESET_MEDIUM
-                                              : cv::DISOpticalFlow::PRESET_FAST;
-  cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(preset_id);
-  // Only parameters given explicitly override the preset.
-  if (p.has("finest_scale")) dis->setFinestScale(p.integer("finest_scale", 0, 0, 10));
-  if (p.has("patch_size")) dis->setPatchSize(p.integer("patch_size", 8, 2, 64));
-  if (p.has("patch_stride")) dis->setPatchStride(p.integer("patch_stride", 4, 1, 64));
-  if (p.has("gradient_iterations"))
-    dis->setGradientDescentIterations(p.integer("gradient_iterations", 12, 1, 1000));
-  if (p.has("refinement_iterations"))
-    dis->setVariationalRefinementIterations(p.integer("refinement_iterations", 0, 0, 1000));
-  if (p.has("alpha")) dis->setVariationalRefinementAlpha(static_cast<float>(p.real("alpha", 20, 0, 1e6)));
-  if (p.has("delta")) dis->setVariationalRefinementDelta(static_cast<float>(p.real("delta", 5, 0, 1e6)));
-  if (p.has("gamma")) dis->setVariationalRefinementGamma(static_cast<float>(p.real("gamma", 10, 0, 1e6)));
-  if (p.has("mean_normalization")) dis->setUseMeanNormalization(p.flag("mean_normalization", true));
-  if (p.has("spatial_propagation")) dis->setUseSpatialPropagation(p.flag("spatial_propagation", true));
-  return std::make_unique<DenseGrayFlow>(spec, dis);
-}
 
 std::unique_ptr<OpticalFlow> makeFarneback(const FlowSpec& spec) {
   const ParamReader p(spec, {"pyr_scale", "levels", "winsize", "iterations", "poly_n", "poly_sigma"});
@@ -222,8 +120,16 @@ cv::Mat OpticalFlow::compute(const cv::Mat& demo, const cv::Mat& live) {
   return computeChecked(demo, live);
 }
 
+cv::Mat OpticalFlow::computeInRegion(const cv::Mat& demo, const cv::Mat& live, const cv::Rect& region) {
+  const cv::Rect inside = region & cv::Rect(0, 0, demo.cols, demo.rows);
+  if (inside.empty() || demo.size() != live.size() || demo.type() != live.type() ||
+      (demo.type() != CV_8UC1 && demo.type() != CV_8UC3))
+    return compute(demo, live);  // compute() checks the inputs and names what is wrong
+  return computeRegionChecked(demo, live, inside);
+}
+
 std::unique_ptr<OpticalFlow> makeOpticalFlow(const FlowSpec& spec) {
-  if (spec.backend == "dis") return makeDis(spec);
+  if (spec.backend == "dis") return detail::makeDisFlow(spec);
   if (spec.backend == "farneback") return makeFarneback(spec);
   if (spec.backend == "deepflow") return makeDeepFlow(spec);
   if (spec.backend == "dualtvl1") return makeDualTvl1(spec);

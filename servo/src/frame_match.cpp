@@ -2,9 +2,17 @@
 
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "servotree/servo/flow_image.hpp"
 
 namespace servotree::servo {
+
+cv::Mat demoToLiveFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv::Mat& live_gray,
+                       OpticalFlow& flow, const MatchParams& params) {
+  if (!params.flow_in_region) return flow.compute(demo_gray, live_gray);
+  return flow.computeInRegion(demo_gray, live_gray, cv::boundingRect(demo_mask));
+}
 
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
                       const MatchParams& params) {
@@ -18,7 +26,7 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
   const cv::Mat live_gray = flowInputGray(live.rgb);
   const cv::Mat demo_gray =
       params.flatten_background_px >= 0 ? flattenBackground(demo.gray, demo.mask, params.flatten_background_px) : demo.gray;
-  m.flow = flow.compute(demo_gray, live_gray);
+  m.flow = demoToLiveFlow(demo_gray, demo.mask, live_gray, flow, params);
   if (params.check_consistency)
     m.flow_valid = flowConsistencyMask(m.flow, flow.compute(live_gray, demo_gray), params.consistency);
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);

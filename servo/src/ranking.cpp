@@ -73,7 +73,7 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
     if (needs_fit) {
       match = matchFrame(target, live, flow, params.match);
     } else {
-      match.flow = flow.compute(target.gray, live_gray);
+      match.flow = demoToLiveFlow(target.gray, target.mask, live_gray, flow, params.match);
     }
     if (needs_fit) {
       c.point_quality = pointQualityDistance(match, params.outlier_m);

@@ -272,6 +272,13 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
     s.wrist_camera.p_tcp_cam_m = c.vec<3>("p_tcp_cam_m", s.wrist_camera.p_tcp_cam_m);
     s.wrist_camera.pitch_rad = c.number("pitch_rad", s.wrist_camera.pitch_rad, -1.5, 1.5);
   }
+  if (root.has("home")) {
+    const Reader h = root.child("home");
+    s.home.given = true;
+    s.home.p_tcp_m = h.vec<3>("p_tcp_m", s.home.p_tcp_m, true);
+    s.home.yaw_rad = h.number("yaw_rad", s.home.yaw_rad, -3.15, 3.15);
+    if (s.home.p_tcp_m.z() < 0.05) h.fail("p_tcp_m", "the TCP would start less than 5 cm above the table");
+  }
   validateGeometry(s, root);
   return s;
 }

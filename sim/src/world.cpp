@@ -13,6 +13,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "home_pose.hpp"
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/rng.hpp"
 
@@ -427,7 +428,7 @@ struct World::Impl {
     finger_gear->setMaxAppliedImpulse(10 * gripper.force_N * dt);
     finger_gear->setErp(0.2);
     world->addMultiBodyConstraint(finger_gear.get());
-    resetArm(PandaModel::readyPose());
+    resetArm(homeJoints(scene));
     applyGripperMotors();
   }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_consistency.hpp"
 #include "servotree/servo/flow_image.hpp"
@@ -93,6 +95,51 @@ TEST(ServoFlow, FlowIsSubPixel) {
   const cv::Scalar mean = cv::mean(f(cv::Rect(20, 20, 56, 56)));
   EXPECT_GT(std::abs(mean[0]), 0.1);
   EXPECT_LT(std::abs(mean[0]), 0.4);
+}
+
+// Median end-point error inside `region` only.
+double medianEndpointErrorIn(const cv::Mat& flow, const cv::Mat& truth, const cv::Rect& region) {
+  return medianEndpointError(flow(region), truth(region));
+}
+
+TEST(ServoFlowRegion, DisInARegionFollowsLargeMotionAsAccuratelyAsTheWholeImage) {
+  // A large motion (about 12 px) at 256x256: the whole-image pass must find it for the region
+  // pass, which then refines around the block only.
+  const CameraIntrinsics K = defaultIntrinsics(256, 256);
+  const Scene scene = blockScene(true, false);
+  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
+  const RenderedView b = render(scene, K, cameraLookingDown(0.012, -0.006, 0.25, 0.05));
+  const cv::Mat truth = groundTruthFlow(a, b);
+  const cv::Rect block = cv::boundingRect(a.mask(1));
+  ASSERT_LT(block.area(), a.view.rgb.total() / 4) << "the region must be a small part of the image";
+  auto flow = makeOpticalFlow("dis");
+  const cv::Mat whole = flow->compute(a.view.rgb, b.view.rgb);
+  const cv::Mat region = flow->computeInRegion(a.view.rgb, b.view.rgb, block);
+  ASSERT_EQ(region.size(), a.view.rgb.size());
+  const cv::Rect inner(block.x + 4, block.y + 4, block.width - 8, block.height - 8);
+  EXPECT_LT(medianEndpointErrorIn(region, truth, inner), 0.3);
+  EXPECT_LT(medianEndpointErrorIn(region, truth, inner), medianEndpointErrorIn(whole, truth, inner) + 0.1);
+}
+
+TEST(ServoFlowRegion, AlternatingRegionsAndWholeImagesOfOtherSizes) {
+  // One flow object serves demos of different sizes and regions; each call stands alone.
+  const CameraIntrinsics K = defaultIntrinsics(128, 128);
+  const Scene scene = blockScene(true, false);
+  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
+  const RenderedView b = render(scene, K, cameraLookingDown(0.004, 0.0, 0.25));
+  const cv::Mat truth = groundTruthFlow(a, b);
+  auto flow = makeOpticalFlow("dis");
+  const cv::Rect regions[] = {cv::Rect(50, 50, 20, 20), cv::Rect(40, 45, 31, 17), cv::Rect(), cv::Rect(60, 60, 9, 9)};
+  for (int round = 0; round < 2; ++round)
+    for (const cv::Rect& r : regions) {
+      const cv::Mat f = r.empty() ? flow->compute(a.view.rgb, b.view.rgb) : flow->computeInRegion(a.view.rgb, b.view.rgb, r);
+      ASSERT_EQ(f.size(), a.view.rgb.size());
+      if (!r.empty()) {
+        EXPECT_LT(medianEndpointErrorIn(f, truth, r), 0.3);
+      }
+    }
+  // A region outside the image means the whole image.
+  EXPECT_EQ(flow->computeInRegion(a.view.rgb, b.view.rgb, cv::Rect(500, 500, 10, 10)).size(), a.view.rgb.size());
 }
 
 TEST(ServoFlowConsistency, MarksInconsistentAndLeavingPixels) {

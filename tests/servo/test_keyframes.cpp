@@ -38,10 +38,10 @@ TEST_F(ServoKeyframes, SingleFrameAndNoChangeDemos) {
 TEST_F(ServoKeyframes, ThresholdIsTightAtGraspAndLooseFarFromIt) {
   EXPECT_TRUE(isBeforeGripperChange(demo_, 4));
   EXPECT_FALSE(isBeforeGripperChange(demo_, 5));
-  EXPECT_DOUBLE_EQ(keyframeThreshold(demo_, 4), 0.25);
-  EXPECT_DOUBLE_EQ(keyframeThreshold(demo_, 3), 0.25);  // 1 mm from the grasp
+  EXPECT_DOUBLE_EQ(keyframeThreshold(demo_, 4), 0.15);
+  EXPECT_DOUBLE_EQ(keyframeThreshold(demo_, 3), 0.15);  // 1 mm from the grasp
   // Frame 0 is 5 cm of path before the grasp: 3/8 of the way from tight to loose.
-  EXPECT_NEAR(keyframeThreshold(demo_, 0), 0.25 + 0.375 * 0.75, 1e-9);
+  EXPECT_NEAR(keyframeThreshold(demo_, 0), 0.15 + 0.375 * 0.85, 1e-9);
   EXPECT_DOUBLE_EQ(keyframeThreshold(demo_, 8), 1.0);   // no gripper change follows
 }
 

@@ -50,8 +50,8 @@ TEST_F(ServoSequence, PlanServoesStartAndPreGraspAndReplaysTheRest) {
       {Kind::Servo, 0}, {Kind::Replay, 3}, {Kind::Replay, 4}, {Kind::Servo, 4}, {Kind::Gripper, 4}, {Kind::Replay, 5}};
   EXPECT_EQ(got, expected);
   EXPECT_EQ(plan[4].command, GripperCommand::Close);
-  EXPECT_DOUBLE_EQ(plan[3].threshold, 0.25);
-  EXPECT_GT(plan[0].threshold, 0.25);
+  EXPECT_DOUBLE_EQ(plan[3].threshold, ThresholdParams{}.tight);
+  EXPECT_GT(plan[0].threshold, ThresholdParams{}.tight);
 }
 
 TEST_F(ServoSequence, ReplaysThePartRelativeToWhereTheBlockNowIs) {

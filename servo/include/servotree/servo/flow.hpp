@@ -16,7 +16,8 @@ namespace servotree::servo {
 // Backends and their parameters (defaults in docs/servo.md):
 //   dis        preset (ultrafast|fast|medium; default medium), finest_scale, patch_size,
 //              patch_stride, gradient_iterations, refinement_iterations, alpha, delta, gamma,
-//              mean_normalization, spatial_propagation
+//              mean_normalization, spatial_propagation, coarse (ultrafast|fast|medium|off;
+//              default ultrafast: the whole-image pass of computeInRegion)
 //   farneback  pyr_scale, levels, winsize, iterations, poly_n, poly_sigma
 //   deepflow   (none)
 //   dualtvl1   tau, lambda, theta, scales, warps, epsilon, inner_iterations,
@@ -48,12 +49,24 @@ class OpticalFlow {
   // Throws std::invalid_argument naming the backend and the problem for other inputs.
   cv::Mat compute(const cv::Mat& demo, const cv::Mat& live);
 
+  // The same flow where only `region` of the demo image matters (the bounding box of its
+  // foreground mask). Inside the region it is as accurate as compute(); outside it may be
+  // coarser. DIS spends the full preset only around the region (a cheap whole-image pass finds
+  // the large motion, the preset refines it in the region); other backends compute everything.
+  // An empty region means the whole image.
+  cv::Mat computeInRegion(const cv::Mat& demo, const cv::Mat& live, const cv::Rect& region);
+
   const FlowSpec& spec() const { return spec_; }
 
  protected:
   explicit OpticalFlow(FlowSpec spec) : spec_(std::move(spec)) {}
   // Inputs already checked: equal size, both CV_8UC1 or both CV_8UC3.
   virtual cv::Mat computeChecked(const cv::Mat& demo, const cv::Mat& live) = 0;
+  // `region` is non-empty and inside the image.
+  virtual cv::Mat computeRegionChecked(const cv::Mat& demo, const cv::Mat& live, const cv::Rect& region) {
+    (void)region;
+    return computeChecked(demo, live);
+  }
 
  private:
   FlowSpec spec_;

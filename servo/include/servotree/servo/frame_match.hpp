@@ -24,6 +24,9 @@ struct MatchParams {
   // >= 0: flow from the demo image with its background flattened beyond this margin (pixels)
   // around the foreground mask (flattenBackground); < 0: the demo image as recorded.
   int flatten_background_px = -1;
+  // Flow effort on the bounding box of the demo's foreground (OpticalFlow::computeInRegion),
+  // the only place correspondences come from; false: the whole image at full effort.
+  bool flow_in_region = true;
   FlowConsistencyParams consistency;
 };
 
@@ -42,6 +45,11 @@ struct FrameMatch {
 // Mean RGB L2 distance (0..441) between demo and live colours over the fit's inliers; nullopt
 // without a fit.
 std::optional<double> meanInlierColourError(const FrameMatch& match);
+
+// The demo -> live flow as matchFrame computes it: in region mode around the demo's mask when
+// params.flow_in_region.
+cv::Mat demoToLiveFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv::Mat& live_gray,
+                       OpticalFlow& flow, const MatchParams& params);
 
 // Throws std::invalid_argument if the live observation's images do not match its intrinsics or
 // the demo's image size.

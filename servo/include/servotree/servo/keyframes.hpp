@@ -25,7 +25,7 @@ std::vector<std::size_t> partFrames(const Demonstration& demo, const std::string
 bool isBeforeGripperChange(const Demonstration& demo, std::size_t frame);
 
 struct ThresholdParams {
-  double tight = 0.25;     // loss threshold at a grasp/release (about 2.5 mm)
+  double tight = 0.15;     // loss threshold at a grasp/release (about 1.5 mm)
   double loose = 1.0;      // far from one
   double near_m = 0.02;    // TCP path length to the next gripper change counted as "at" it
   double far_m = 0.10;     // path length from which the loose threshold applies

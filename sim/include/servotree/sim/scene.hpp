@@ -96,6 +96,16 @@ struct CameraSpec {
   double pitch_rad = -0.50;  ///< tilt of the optical axis towards the fingers (about TCP y)
 };
 
+/// Where an episode starts: the arm is put (by IK, before the first step) at this gripper-down
+/// TCP pose. The wrist camera should see every place a block can be drawn from here, because
+/// a demonstration's first frame and the live view demo selection compares it with are taken
+/// at this pose. Without one in the file the arm starts at Franka's "ready" joint pose.
+struct HomeSpec {
+  bool given = false;
+  Eigen::Vector3d p_tcp_m{0.46, 0.0, 0.40};
+  double yaw_rad = 0.0;
+};
+
 struct PhysicsSpec {
   double rate_hz = 240.0;
   double gravity_mps2 = 9.81;
@@ -115,6 +125,7 @@ struct SceneSpec {
   double ambient = 0.35;
   Eigen::Vector3d background{0.55, 0.62, 0.70};
   CameraSpec wrist_camera;
+  HomeSpec home;
 
   /// Index of the block called `name`; throws SceneError listing the names when there is none.
   int blockIndex(const std::string& name) const;
