@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "servotree/sim/placement.hpp"
+#include "servotree/robot/pose.hpp"
 #include "servotree/sim/scene.hpp"
+#include "servotree/sim/world.hpp"
 #include "sim_test_util.hpp"
 
 using namespace servotree::sim;
@@ -89,4 +91,28 @@ TEST(Placement, TowerStacksEveryOrderOverSeeds) {
     EXPECT_NEAR((poses[0].translation() - poses[1].translation()).head<2>().norm(), 0.0, 1e-12);
   }
   EXPECT_EQ(bottoms.size(), 3u);
+}
+
+TEST(Scene, EpisodesStartAtTheHomePose) {
+  const SceneSpec s = test::shippedScene("shape_sorting");
+  ASSERT_TRUE(s.home.given);
+  const World world(s, 0);
+  const Eigen::Isometry3d T = world.T_base_tcp();
+  EXPECT_LT((T.translation() - s.home.p_tcp_m).norm(), 1e-3);
+  EXPECT_LT(std::abs(servotree::robot::yawOfGripperDown(T) - s.home.yaw_rad), 1e-3);
+  EXPECT_GT(-T.linear()(2, 2), 0.999);  // gripper pointing down
+}
+
+TEST(Scene, AnUnreachableOrLowHomeIsASceneError) {
+  auto j = shippedJson();
+  j["home"]["p_tcp_m"] = {1.6, 0.0, 0.3};
+  const SceneSpec far = parseScene(j.dump(), "far.json");
+  try {
+    World world(far, 0);
+    FAIL() << "an unreachable home must be refused";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("far.json: home.p_tcp_m: the arm cannot reach"), std::string::npos) << e.what();
+  }
+  j["home"]["p_tcp_m"] = {0.5, 0.0, 0.01};
+  EXPECT_EQ(errorOf(j), "bad.json: home.p_tcp_m: the TCP would start less than 5 cm above the table");
 }
