@@ -69,12 +69,22 @@ double medianEndpointError(const cv::Mat& flow, const cv::Mat& truth) {
   return errors[errors.size() / 2];
 }
 
-TEST(ServoFlow, EveryBackendRecoversKnownMotionOnRenderedPair) {
-  const CameraIntrinsics K = defaultIntrinsics(96, 96);
+// The block scene seen from 25 cm, then with the camera moved by (dx, dy) and turned by yaw.
+struct RenderedPair {
+  RenderedView a, b;
+  cv::Mat truth;  // ground-truth flow a -> b
+};
+RenderedPair renderPair(int size_px, double dx_m, double dy_m, double yaw_rad) {
+  const CameraIntrinsics K = defaultIntrinsics(size_px, size_px);
   const Scene scene = blockScene(true, false);
-  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
-  const RenderedView b = render(scene, K, cameraLookingDown(0.004, -0.003, 0.25, 0.03));
-  const cv::Mat truth = groundTruthFlow(a, b);
+  RenderedPair p{render(scene, K, cameraLookingDown(0.0, 0.0, 0.25)),
+                 render(scene, K, cameraLookingDown(dx_m, dy_m, 0.25, yaw_rad)), cv::Mat()};
+  p.truth = groundTruthFlow(p.a, p.b);
+  return p;
+}
+
+TEST(ServoFlow, EveryBackendRecoversKnownMotionOnRenderedPair) {
+  const auto [a, b, truth] = renderPair(96, 0.004, -0.003, 0.03);
   for (const std::string& name : flowBackendNames()) {
     SCOPED_TRACE(name);
     auto flow = makeOpticalFlow(name);
@@ -105,11 +115,7 @@ double medianEndpointErrorIn(const cv::Mat& flow, const cv::Mat& truth, const cv
 TEST(ServoFlowRegion, DisInARegionFollowsLargeMotionAsAccuratelyAsTheWholeImage) {
   // A large motion (about 12 px) at 256x256: the whole-image pass must find it for the region
   // pass, which then refines around the block only.
-  const CameraIntrinsics K = defaultIntrinsics(256, 256);
-  const Scene scene = blockScene(true, false);
-  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
-  const RenderedView b = render(scene, K, cameraLookingDown(0.012, -0.006, 0.25, 0.05));
-  const cv::Mat truth = groundTruthFlow(a, b);
+  const auto [a, b, truth] = renderPair(256, 0.012, -0.006, 0.05);
   const cv::Rect block = cv::boundingRect(a.mask(1));
   ASSERT_LT(block.area(), a.view.rgb.total() / 4) << "the region must be a small part of the image";
   auto flow = makeOpticalFlow("dis");
@@ -123,11 +129,7 @@ TEST(ServoFlowRegion, DisInARegionFollowsLargeMotionAsAccuratelyAsTheWholeImage)
 
 TEST(ServoFlowRegion, AlternatingRegionsAndWholeImagesOfOtherSizes) {
   // One flow object serves demos of different sizes and regions; each call stands alone.
-  const CameraIntrinsics K = defaultIntrinsics(128, 128);
-  const Scene scene = blockScene(true, false);
-  const RenderedView a = render(scene, K, cameraLookingDown(0.0, 0.0, 0.25));
-  const RenderedView b = render(scene, K, cameraLookingDown(0.004, 0.0, 0.25));
-  const cv::Mat truth = groundTruthFlow(a, b);
+  const auto [a, b, truth] = renderPair(128, 0.004, 0.0, 0.0);
   auto flow = makeOpticalFlow("dis");
   const cv::Rect regions[] = {cv::Rect(50, 50, 20, 20), cv::Rect(40, 45, 31, 17), cv::Rect(), cv::Rect(60, 60, 9, 9)};
   for (int round = 0; round < 2; ++round)
