@@ -126,7 +126,7 @@ std::unique_ptr<OpticalFlow> makeDisFlow(const FlowSpec& spec) {
   if (p.has("spatial_propagation")) dis->setUseSpatialPropagation(p.flag("spatial_propagation", true));
 
   // The whole-image pass of the region mode; pointless when it would be the preset itself.
-  const std::string coarse = p.choice("coarse", "ultrafast", {"ultrafast", "fast", "medium", "off"});
+  const std::string coarse = p.choice("coarse", "fast", {"ultrafast", "fast", "medium", "off"});
   cv::Ptr<cv::DISOpticalFlow> coarse_dis;
   if (coarse != "off" && coarse != preset) coarse_dis = cv::DISOpticalFlow::create(presetId(coarse));
   return std::make_unique<DisFlow>(spec, dis, coarse_dis);

@@ -17,7 +17,7 @@ namespace servotree::servo {
 //   dis        preset (ultrafast|fast|medium; default medium), finest_scale, patch_size,
 //              patch_stride, gradient_iterations, refinement_iterations, alpha, delta, gamma,
 //              mean_normalization, spatial_propagation, coarse (ultrafast|fast|medium|off;
-//              default ultrafast: the whole-image pass of computeInRegion)
+//              default fast: the whole-image pass of computeInRegion)
 //   farneback  pyr_scale, levels, winsize, iterations, poly_n, poly_sigma
 //   deepflow   (none)
 //   dualtvl1   tau, lambda, theta, scales, warps, epsilon, inner_iterations,
