@@ -1,6 +1,7 @@
 // `servotree sim`: looking at and measuring the simulation.
 //   sim snapshot: one picture of a scene (scene camera, or the wrist camera at the start pose).
-//   sim expert:   the scripted expert's success rate per block over a range of seeds.
+//   sim expert:   the scripted expert's success rate per block over a range of seeds (in the tower
+//                 scene, unstacking every block in one episode).
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -18,7 +19,7 @@ namespace {
 
 const char* kSimUsage =
     "usage: servotree sim snapshot --scene NAME --seed N --out FILE.png [--resolution WxH] [--wrist]\n"
-    "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]...\n"
+    "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]... [--unstack|--separate]\n"
     "       servotree sim servo-check --object NAME [--trials N] [--seed N] [--flow SPEC] ...\n";
 
 int snapshot(const std::vector<std::string>& args) {
@@ -76,18 +77,96 @@ int snapshot(const std::vector<std::string>& args) {
   }
 }
 
+// "square     97/100 (97.0 %)", without the line end.
+void printRate(const std::string& label, int ok, std::uint64_t seeds) {
+  std::cout << std::left << std::setw(10) << label << " " << ok << "/" << seeds << " (" << std::fixed
+            << std::setprecision(1) << 100.0 * ok / seeds << " %)";
+}
+
+// One block per episode in a fresh world (scattered scenes): the success rate per block.
+bool expertSeparate(const sim::SceneSpec& scene, const std::vector<std::string>& objects, std::uint64_t first,
+                    std::uint64_t seeds, bool verbose, double& wall_s, int& episodes) {
+  bool all_good = true;
+  for (const auto& o : objects) {
+    int ok = 0;
+    for (std::uint64_t s = first; s < first + seeds; ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sim::World world(scene, s);
+      sim::SimRobotOptions options;
+      options.render = false;
+      sim::SimRobot robot(world, options);
+      sim::Expert e(robot, o);
+      const sim::EpisodeResult r = e.run();
+      wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++episodes;
+      ok += r.success;
+      if (!r.success && verbose) std::cout << "  seed " << s << " " << o << ": " << r.failure << "\n";
+    }
+    all_good = all_good && 100.0 * ok / seeds >= 95.0;
+    printRate(o, ok, seeds);
+    std::cout << "\n";
+  }
+  return all_good;
+}
+
+// Every block in one episode per seed, taken top-down (the tower scene): the success rate per
+// block, per position in the stack and per episode (every block inserted).
+bool expertUnstack(const sim::SceneSpec& scene, std::uint64_t first, std::uint64_t seeds, bool verbose, double& wall_s,
+                   int& episodes) {
+  const int n = static_cast<int>(scene.blocks.size());
+  std::vector<int> per_block(n, 0), per_position(n, 0);
+  int all_in = 0;
+  for (std::uint64_t s = first; s < first + seeds; ++s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::World world(scene, s);
+    sim::SimRobotOptions options;
+    options.render = false;
+    sim::SimRobot robot(world, options);
+    const sim::SequenceResult r = sim::runSequence(robot, sim::topDownOrder(world));
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++episodes;
+    all_in += r.success;
+    for (int k = 0; k < n; ++k) {
+      per_block[scene.blockIndex(r.blocks[k])] += r.results[k].success;
+      per_position[k] += r.results[k].success;
+      if (!r.results[k].success && verbose)
+        std::cout << "  seed " << s << " " << r.blocks[k] << " (" << k + 1 << " of " << n << "): " << r.results[k].failure
+                  << "\n";
+    }
+  }
+  bool all_good = true;
+  for (int b = 0; b < n; ++b) {
+    printRate(scene.blocks[b].name, per_block[b], seeds);
+    std::cout << "\n";
+    all_good = all_good && 100.0 * per_block[b] / seeds >= 95.0;
+  }
+  for (int k = 0; k < n; ++k) {
+    printRate("taken " + std::to_string(k + 1), per_position[k], seeds);
+    std::cout << (k == 0 ? "  highest block at the start\n" : k == n - 1 ? "  lowest block\n" : "\n");
+  }
+  printRate("episode", all_in, seeds);
+  std::cout << "  every block inserted\n";
+  return all_good && 100.0 * all_in / seeds >= 95.0;
+}
+
 int expert(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", seeds_text = "100", first_text = "0";
   std::vector<std::string> objects;
-  bool verbose = false;
+  bool verbose = false, unstack = false, separate = false;
   ArgParser parser("servotree sim expert [options]",
-                   "Runs the scripted expert (physics only, no rendering) for every block over a range of\n"
-                   "seeds and prints the success rate per block. Exit status 0 when every block reaches\n"
-                   "95 %, 1 otherwise.");
+                   "Runs the scripted expert (physics only, no rendering) over a range of seeds and prints\n"
+                   "its success rate per block.\n"
+                   "  separate (default for scattered scenes): each block in a fresh world per seed.\n"
+                   "  unstack (default for tower scenes): all blocks in one world per seed, taken top-down\n"
+                   "    by their true heights; also prints the rate per position in the stack and per\n"
+                   "    episode (every block inserted).\n"
+                   "Exit status 0 when every block (and, unstacking, the episode) reaches 95 %, 1 otherwise.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene (default shape_sorting)");
   parser.option("--seeds", &seeds_text, "N", "number of seeds (default 100)");
   parser.option("--first-seed", &first_text, "S", "first seed (default 0)");
-  parser.repeated("--object", &objects, "NAME", "only these blocks (default all)");
+  parser.repeated("--object", &objects, "NAME", "only these blocks (default all; separate mode only)");
+  parser.flag("--unstack", &unstack, "all blocks in one episode, top-down (default for tower scenes)");
+  parser.flag("--separate", &separate, "one block per episode (default for scattered scenes)");
   parser.flag("--verbose", &verbose, "print every failure");
   if (auto exit_code = parser.parseOrExit(args, "servotree sim expert")) return *exit_code;
   std::uint64_t seeds = 0, first = 0;
@@ -95,34 +174,25 @@ int expert(const std::vector<std::string>& args) {
     std::cerr << "servotree sim expert: --seeds must be a positive integer and --first-seed a non-negative one\n";
     return kInvalidInput;
   }
+  if (unstack && separate) {
+    std::cerr << "servotree sim expert: --unstack and --separate exclude each other\n";
+    return kInvalidInput;
+  }
   try {
     const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    if (!unstack && !separate) unstack = scene.placement.mode == sim::PlacementMode::kTower;
+    if (unstack && !objects.empty()) {
+      // Leaving a block out of a stack would leave the ones below it covered.
+      std::cerr << "servotree sim expert: --object needs --separate; unstacking takes every block\n";
+      return kInvalidInput;
+    }
     if (objects.empty())
       for (const auto& b : scene.blocks) objects.push_back(b.name);
     for (const auto& o : objects) scene.blockIndex(o);
-    bool all_good = true;
     double wall_s = 0;
     int episodes = 0;
-    for (const auto& o : objects) {
-      int ok = 0;
-      for (std::uint64_t s = first; s < first + seeds; ++s) {
-        const auto t0 = std::chrono::steady_clock::now();
-        sim::World world(scene, s);
-        sim::SimRobotOptions options;
-        options.render = false;
-        sim::SimRobot robot(world, options);
-        sim::Expert e(robot, o);
-        const sim::EpisodeResult r = e.run();
-        wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        ++episodes;
-        ok += r.success;
-        if (!r.success && verbose) std::cout << "  seed " << s << " " << o << ": " << r.failure << "\n";
-      }
-      const double rate = 100.0 * ok / seeds;
-      all_good = all_good && rate >= 95.0;
-      std::cout << std::left << std::setw(10) << o << " " << ok << "/" << seeds << " (" << std::fixed
-                << std::setprecision(1) << rate << " %)\n";
-    }
+    const bool all_good = unstack ? expertUnstack(scene, first, seeds, verbose, wall_s, episodes)
+                                  : expertSeparate(scene, objects, first, seeds, verbose, wall_s, episodes);
     std::cout << "mean wall time per episode (physics only): " << std::setprecision(3) << wall_s / episodes << " s\n";
     return all_good ? kSuccess : kFailure;
   } catch (const sim::SceneError& e) {

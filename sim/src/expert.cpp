@@ -1,6 +1,8 @@
 #include "servotree/sim/expert.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "servotree/robot/pose.hpp"
@@ -206,10 +208,11 @@ void Expert::step() {
   if (finished()) return;
   if (!entered_) {
     entered_ = true;
+    start_time_s_ = robot_.world().time();
     enter(ExpertPhase::kApproach);
     if (finished()) return;
   }
-  if (robot_.world().time() > options_.timeout_s) {
+  if (robot_.world().time() - start_time_s_ > options_.timeout_s) {
     fail("episode timed out");
     return;
   }
@@ -278,6 +281,52 @@ EpisodeResult Expert::run() {
     r.failure = failure_;
   }
   return r;
+}
+
+std::vector<std::string> topDownOrder(const World& world) {
+  std::vector<int> index(world.blockCount());
+  std::iota(index.begin(), index.end(), 0);
+  std::sort(index.begin(), index.end(), [&](int a, int b) {
+    return world.blockPose(a).translation().z() > world.blockPose(b).translation().z();
+  });
+  std::vector<std::string> names;
+  for (int i : index) names.push_back(world.scene().blocks[i].name);
+  return names;
+}
+
+SequenceResult runSequence(SimRobot& robot, const std::vector<std::string>& blocks, const ExpertOptions& options) {
+  // Check every name before anything moves, so a typo does not cost a half-run episode.
+  const SceneSpec& scene = robot.world().scene();
+  for (const auto& name : blocks) {
+    try {
+      scene.blockIndex(name);
+    } catch (const SceneError& e) {
+      throw std::invalid_argument(e.what());
+    }
+  }
+  SequenceResult out;
+  out.blocks = blocks;
+  std::vector<int> index;
+  std::vector<std::string> expert_failures;  // empty where the expert finished its script
+  for (const auto& name : blocks) {
+    Expert expert(robot, name, options);
+    expert.run();
+    index.push_back(expert.block());
+    expert_failures.push_back(expert.failure());
+  }
+  // Judge at the end, since a later block could still knock an earlier one about; as in
+  // Expert::run(), a block the expert failed on counts as failed with the expert's reason.
+  out.success = true;
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    EpisodeResult r = judgeBlock(robot.world(), index[k]);
+    if (!expert_failures[k].empty()) {
+      r.success = false;
+      r.failure = expert_failures[k];
+    }
+    out.success = out.success && r.success;
+    out.results.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace servotree::sim

@@ -1,5 +1,5 @@
 servotree_add_test(test_sim
-  SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp
+  SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp test_expert_tower.cpp
   LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.
 if(TARGET servotree_servo)

@@ -83,3 +83,24 @@ TEST(SimCli, MissingEglIsAClearError) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("no EGL device could be opened"), std::string::npos) << r.output;
 }
+
+TEST(SimCli, ExpertUnstacksTheTowerInOneEpisodePerSeed) {
+  const CliRun r = run("sim expert --scene tower --seeds 1 --first-seed 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("taken 1    1/1 (100.0 %)  highest block at the start"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("episode    1/1 (100.0 %)  every block inserted"), std::string::npos) << r.output;
+  // Scattered scenes keep one block per episode and print no per-episode rate.
+  const CliRun scattered = run("sim expert --scene shape_sorting --seeds 1 --object circle");
+  ASSERT_EQ(scattered.status, 0) << scattered.output;
+  EXPECT_NE(scattered.output.find("circle     1/1 (100.0 %)"), std::string::npos) << scattered.output;
+  EXPECT_EQ(scattered.output.find("every block inserted"), std::string::npos) << scattered.output;
+}
+
+TEST(SimCli, ExpertModesAreCheckedBeforeAnythingRuns) {
+  CliRun r = run("sim expert --scene tower --unstack --separate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--unstack and --separate exclude each other"), std::string::npos) << r.output;
+  r = run("sim expert --scene tower --object square");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--object needs --separate"), std::string::npos) << r.output;
+}

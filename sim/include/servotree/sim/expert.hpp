@@ -1,9 +1,11 @@
 // The scripted expert: from the true poses, picks one block and inserts it into its hole through
 // named waypoints (approach, pre-grasp, grasp, lift, over-hole, insert, release, retreat), one
 // control period per step() so a recorder can observe every frame. Used to record demonstrations.
+// runSequence() runs one Expert per block in the same world (unstacking the tower scene).
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "servotree/sim/sim_robot.hpp"
 
@@ -20,7 +22,7 @@ struct ExpertOptions {
   double lift_clearance_m = 0.03;    ///< block bottom above the lid while carrying
   double release_clearance_m = 0.004;  ///< block bottom above the lid when released
   double gripper_timeout_s = 1.5;
-  double timeout_s = 40.0;           ///< whole episode, simulated seconds
+  double timeout_s = 40.0;           ///< one block, simulated seconds from the Expert's first step()
 };
 
 /// Result of one expert episode, judged by the world's success check after the block settled.
@@ -68,10 +70,27 @@ class Expert {
   Eigen::Isometry3d T_tcp_block_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d insert_target_ = Eigen::Vector3d::Zero();
   double insert_yaw_ = 0;
+  double start_time_s_ = 0;
   std::string failure_;
 };
 
 /// Judges a block after an episode (no stepping).
 EpisodeResult judgeBlock(const World& world, int block);
+
+/// Names of the world's blocks ordered by their true centre height, highest first: the order in
+/// which a stack can be taken apart (for the tower scene, the seeded stacking order reversed).
+std::vector<std::string> topDownOrder(const World& world);
+
+/// Result of runSequence(): one entry per block, in the order they were run.
+struct SequenceResult {
+  std::vector<std::string> blocks;
+  std::vector<EpisodeResult> results;  ///< each judged again once the whole sequence is over
+  bool success = false;                ///< every block inserted through its own hole
+};
+
+/// Runs one Expert per block, one after the other in the same world (each starts where the last
+/// one retreated to and plans from the poses as they are then). A block that fails does not stop
+/// the sequence; the next block is still tried. Throws std::invalid_argument for an unknown block.
+SequenceResult runSequence(SimRobot& robot, const std::vector<std::string>& blocks, const ExpertOptions& options = {});
 
 }  // namespace servotree::sim
