@@ -15,11 +15,16 @@
 
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/rng.hpp"
+#include "warm_started_solver.hpp"
 
 namespace servotree::sim {
 namespace {
 
 constexpr double kMargin_m = 0.0005;  // small collision margins keep millimetre clearances real
+
+// The solver stops when no row's velocity changed by more than this (m/s, or rad/s for joint
+// and torsional rows) in its last sweep, else after the scene's solver_iterations.
+constexpr double kSolverTolerance_mps = 1e-4;
 
 // Collision groups: the inner arm links never reach the table or the blocks, so they collide
 // with nothing and cost nothing.
@@ -96,7 +101,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  WarmStartedMultiBodySolver solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -117,6 +122,7 @@ struct World::Impl {
   std::vector<double> previous_z;
 
   bool close_cmd = false;
+  double drive_target_mps = 0;  // finger drive set-point (negative closes)
   FaultSpec fault;
   std::unique_ptr<Rng> fault_rng;
   double fault_time = -1;  // pending forced opening time, < 0 for none
@@ -131,6 +137,14 @@ struct World::Impl {
     world->getSolverInfo().m_numIterations = scene.physics.solver_iterations;
     // Deterministic solver order: no randomised constraint order.
     world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+    // Every row starts from last step's impulse (the arm's rows: see WarmStartedMultiBodySolver;
+    // rigid contacts: Bullet's own warm start, at full strength instead of 85 %), and the
+    // iterations stop once the solution has converged. The arm's joint-space rows are strongly
+    // coupled (their slowest Gauss-Seidel mode lingers at ~1e-4 rad/s), so each iteration sweeps
+    // them twice.
+    world->getSolverInfo().m_warmstartingFactor = 1.0;
+    world->getSolverInfo().m_leastSquaresResidualThreshold = kSolverTolerance_mps * kSolverTolerance_mps;
+    world->getSolverInfo().m_numNonContactInnerIterations = 2;
     visuals.reserve(256);
     buildTable();
     buildBox();
@@ -463,7 +477,12 @@ struct World::Impl {
   void applyGripperMotors() {
     const bool closing = close_cmd && !fault_open;
     // Velocity control at the force limit: the finger stops on contact and squeezes with force_N.
-    motors[7]->setVelocityTarget(closing ? -gripper.speed_mps : gripper.speed_mps, 1.0);
+    const double target_mps = closing ? -gripper.speed_mps : gripper.speed_mps;
+    // The squeeze of the old command is a poor start for the new one (e.g. opening): the next
+    // step starts from zero impulses.
+    if (target_mps != drive_target_mps) solver.coldStartNext();
+    drive_target_mps = target_mps;
+    motors[7]->setVelocityTarget(target_mps, 1.0);
     motors[7]->setPositionTarget(0.0, 0.0);
   }
 

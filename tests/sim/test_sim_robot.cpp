@@ -130,6 +130,26 @@ TEST(SimRobot, HeavyBlockSlipsOutOfTheGrip) {
   EXPECT_LT(world.blockPose(b).translation().z(), 0.05);
 }
 
+TEST(SimRobot, OpeningTheGripperLetsTheBlockDropWithoutAKick) {
+  // The 40 N squeeze must vanish when the fingers open, not push the block sideways (a few
+  // millimetres jam it in its hole).
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  for (const int seed : {75, 79}) {
+    World world(scene, seed);
+    SimRobot robot(world, noRender());
+    Expert expert(robot, "square");
+    while (expert.phase() != ExpertPhase::kRelease && !expert.finished()) expert.step();
+    ASSERT_EQ(expert.phase(), ExpertPhase::kRelease) << "seed " << seed;
+    const Eigen::Isometry3d T_before = world.blockPose(expert.block());
+    world.stepFor(0.1);
+    const Eigen::Isometry3d T_after = world.blockPose(expert.block());
+    const Eigen::Matrix3d R = T_before.linear().transpose() * T_after.linear();
+    EXPECT_LT((T_after.translation() - T_before.translation()).head<2>().norm(), 0.5e-3) << "seed " << seed;
+    EXPECT_LT(std::abs(std::atan2(R(1, 0), R(0, 0))), 0.005) << "seed " << seed;
+    EXPECT_LT(T_after.translation().z(), T_before.translation().z() - 0.01) << "seed " << seed;  // it fell
+  }
+}
+
 TEST(SimRobot, FaultHookDropsTheCarriedBlock) {
   World world(test::shippedScene("shape_sorting"), 2);
   FaultSpec fault;

@@ -1,0 +1,66 @@
+// The world's constraint solver: Bullet's multibody projected Gauss-Seidel solver, started each
+// step from the previous step's impulses of the arm's rows (joint motors, the finger drive and
+// gear, active joint limits, and the normal and friction impulses of the arm's contacts).
+// Internal to sim/ (used by world.cpp); docs/sim.md ("How carrying reached 50x real time") has
+// the measurements.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include <vector>
+
+namespace servotree::sim {
+
+/// Bullet starts every row of an articulated body from zero impulse each step (its optional
+/// articulated warm start scales contact impulses by a test on the right-hand side and never
+/// starts friction). A block squeezed by the force-limited finger drive then needs about 45 of
+/// the 50 iterations only to build the 40 N squeeze up again (the drive's impulse grows by its
+/// effective mass times its target speed per iteration), so the solver never converges early.
+/// Bullet keeps the contact normal and friction impulses in the contact points; the joint rows'
+/// impulses are kept here. Starting from the previous step's
+/// solution changes only the initial guess: the rows, their bounds and the iterations are
+/// Bullet's, so with `m_leastSquaresResidualThreshold` set the solver stops once no row changes
+/// its velocity by more than the threshold's square root in a sweep.
+///
+/// When a command changes the solution abruptly (the gripper reversing), the old impulses are a
+/// poor start that the iterations undo slowly and unevenly; `coldStartNext()` makes the next
+/// step start from zero as Bullet does.
+///
+/// Deterministic: the initial guess depends only on the previous step's solution. Not
+/// thread-safe (one solver per world).
+class WarmStartedMultiBodySolver : public btMultiBodyConstraintSolver {
+ public:
+  /// The next solve starts every row from zero.
+  void coldStartNext() { cold_next_ = true; }
+
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies, const btContactSolverInfo& info) override;
+
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                        int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                        const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+
+ private:
+  /// Impulse of one row of a multibody constraint at the end of the last solve that held it.
+  struct RowImpulse {
+    const btMultiBodyConstraint* constraint;
+    int dof;
+    int ordinal;  // row number among the constraint's rows in that solve
+    double impulse;
+  };
+  /// Friction impulse on body A (world frame) of a contact point at the end of the last step.
+  struct ContactFriction {
+    const btManifoldPoint* point;
+    btVector3 impulse_A;
+  };
+
+  /// Sets a row's impulse from zero and applies it to the bodies' solver velocities.
+  void startRow(btMultiBodySolverConstraint& row, double impulse);
+  void warmStart(const btContactSolverInfo& info);
+
+  std::vector<RowImpulse> rows_;
+  std::vector<ContactFriction> friction_;  // the current solve's snapshot
+  bool cold_next_ = false;
+};
+
+}  // namespace servotree::sim
