@@ -83,6 +83,21 @@ void printRate(const std::string& label, int ok, std::uint64_t seeds) {
             << std::setprecision(1) << 100.0 * ok / seeds << " %)";
 }
 
+// One physics-only episode (a fresh world for `seed`, no rendering): returns what `run` returns
+// for the world and its robot and adds the episode's wall time.
+template <typename Run>
+auto timedEpisode(const sim::SceneSpec& scene, std::uint64_t seed, double& wall_s, int& episodes, Run run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::World world(scene, seed);
+  sim::SimRobotOptions options;
+  options.render = false;
+  sim::SimRobot robot(world, options);
+  auto result = run(world, robot);
+  wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++episodes;
+  return result;
+}
+
 // One block per episode in a fresh world (scattered scenes): the success rate per block.
 bool expertSeparate(const sim::SceneSpec& scene, const std::vector<std::string>& objects, std::uint64_t first,
                     std::uint64_t seeds, bool verbose, double& wall_s, int& episodes) {
@@ -90,15 +105,9 @@ bool expertSeparate(const sim::SceneSpec& scene, const std::vector<std::string>&
   for (const auto& o : objects) {
     int ok = 0;
     for (std::uint64_t s = first; s < first + seeds; ++s) {
-      const auto t0 = std::chrono::steady_clock::now();
-      sim::World world(scene, s);
-      sim::SimRobotOptions options;
-      options.render = false;
-      sim::SimRobot robot(world, options);
-      sim::Expert e(robot, o);
-      const sim::EpisodeResult r = e.run();
-      wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++episodes;
+      const sim::EpisodeResult r = timedEpisode(scene, s, wall_s, episodes, [&](sim::World&, sim::SimRobot& robot) {
+        return sim::Expert(robot, o).run();
+      });
       ok += r.success;
       if (!r.success && verbose) std::cout << "  seed " << s << " " << o << ": " << r.failure << "\n";
     }
@@ -117,14 +126,9 @@ bool expertUnstack(const sim::SceneSpec& scene, std::uint64_t first, std::uint64
   std::vector<int> per_block(n, 0), per_position(n, 0);
   int all_in = 0;
   for (std::uint64_t s = first; s < first + seeds; ++s) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sim::World world(scene, s);
-    sim::SimRobotOptions options;
-    options.render = false;
-    sim::SimRobot robot(world, options);
-    const sim::SequenceResult r = sim::runSequence(robot, sim::topDownOrder(world));
-    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++episodes;
+    const sim::SequenceResult r = timedEpisode(scene, s, wall_s, episodes, [](sim::World& world, sim::SimRobot& robot) {
+      return sim::runSequence(robot, sim::topDownOrder(world));
+    });
     all_in += r.success;
     for (int k = 0; k < n; ++k) {
       per_block[scene.blockIndex(r.blocks[k])] += r.results[k].success;

@@ -25,21 +25,22 @@ void WarmStartedMultiBodySolver::startRow(btMultiBodySolverConstraint& row, doub
   // The velocity update of one Gauss-Seidel row update by `impulse` from zero.
   row.m_appliedImpulse = impulse;
   if (impulse == 0.0) return;
-  if (row.m_multiBodyA) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(), row.m_angularComponentA, impulse);
-  }
-  if (row.m_multiBodyB) {
-    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(dv, impulse);
-    applyDeltaVee(dv, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(), row.m_angularComponentB, impulse);
+  applyToSide(row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA, row.m_contactNormal1,
+              row.m_angularComponentA, impulse);
+  applyToSide(row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB, row.m_contactNormal2,
+              row.m_angularComponentB, impulse);
+}
+
+void WarmStartedMultiBodySolver::applyToSide(btMultiBody* multibody, int jac_index, int delta_vel_index,
+                                             int solver_body_id, const btVector3& normal, const btVector3& angular,
+                                             double impulse) {
+  if (multibody) {
+    btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[jac_index];
+    multibody->applyDeltaVeeMultiDof2(dv, impulse);
+    applyDeltaVee(dv, impulse, delta_vel_index, multibody->getNumDofs() + 6);
+  } else if (solver_body_id >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[solver_body_id];
+    body.internalApplyImpulse(normal * body.internalGetInvMass(), angular, impulse);
   }
 }
 

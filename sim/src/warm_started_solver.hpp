@@ -56,6 +56,9 @@ class WarmStartedMultiBodySolver : public btMultiBodyConstraintSolver {
 
   /// Sets a row's impulse from zero and applies it to the bodies' solver velocities.
   void startRow(btMultiBodySolverConstraint& row, double impulse);
+  /// One side of a row: a multibody (its Jacobian and velocity slots) or a rigid solver body.
+  void applyToSide(btMultiBody* multibody, int jac_index, int delta_vel_index, int solver_body_id,
+                   const btVector3& normal, const btVector3& angular, double impulse);
   void warmStart(const btContactSolverInfo& info);
 
   std::vector<RowImpulse> rows_;

@@ -15,11 +15,7 @@ using namespace servotree::sim;
 
 namespace {
 
-SimRobotOptions noRender() {
-  SimRobotOptions o;
-  o.render = false;
-  return o;
-}
+using test::noRender;
 
 // Block names from the top of the seeded stack down, straight from the placement.
 std::vector<std::string> seededTopDown(const SceneSpec& scene, std::uint64_t seed) {

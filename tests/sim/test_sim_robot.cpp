@@ -10,11 +10,7 @@ using namespace servotree::sim;
 
 namespace {
 
-SimRobotOptions noRender() {
-  SimRobotOptions o;
-  o.render = false;
-  return o;
-}
+using test::noRender;
 
 robot::MotionState runUntilDone(SimRobot& robot, int max_steps = 400) {
   robot::MotionReport r;
