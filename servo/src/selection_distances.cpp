@@ -26,9 +26,10 @@ DistanceValue noFit(const FrameMatch& match) {
   return d;
 }
 
-}  // namespace
-
-DistanceValue pointQualityDistance(const FrameMatch& match, double outlier_m) {
+// Mean of `per_pair(i)` over the pairs within `outlier_m` after the fit (D_PQ and D_CQ differ only
+// in what they measure per pair).
+template <typename PerPair>
+DistanceValue meanOverKeptPairs(const FrameMatch& match, double outlier_m, PerPair per_pair) {
   if (!match.fit) return noFit(match);
   const std::vector<Eigen::Index> kept = keptPairs(match, outlier_m);
   DistanceValue d;
@@ -36,28 +37,27 @@ DistanceValue pointQualityDistance(const FrameMatch& match, double outlier_m) {
     d.note = "no pair within the outlier distance after the fit";
     return d;
   }
-  const Eigen::Isometry3d& T = match.fit.fit->T_dst_src;
   double sum = 0.0;
-  for (Eigen::Index i : kept) sum += (T * Eigen::Vector3d(match.points_demo_tcp.col(i)) - match.points_live_tcp.col(i)).norm();
+  for (Eigen::Index i : kept) sum += per_pair(i);
   d.value = sum / static_cast<double>(kept.size());
   d.support = kept.size();
   return d;
 }
 
+}  // namespace
+
+DistanceValue pointQualityDistance(const FrameMatch& match, double outlier_m) {
+  return meanOverKeptPairs(match, outlier_m, [&](Eigen::Index i) {
+    const Eigen::Isometry3d& T = match.fit.fit->T_dst_src;
+    return (T * Eigen::Vector3d(match.points_demo_tcp.col(i)) - match.points_live_tcp.col(i)).norm();
+  });
+}
+
 DistanceValue colourQualityDistance(const FrameMatch& match, double outlier_m) {
-  if (!match.fit) return noFit(match);
-  const std::vector<Eigen::Index> kept = keptPairs(match, outlier_m);
-  DistanceValue d;
-  if (kept.empty()) {
-    d.note = "no pair within the outlier distance after the fit";
-    return d;
-  }
   const Correspondences& c = match.correspondences;
-  double sum = 0.0;
-  for (Eigen::Index i : kept) sum += (c.colour_demo.col(i) - c.colour_live.col(i)).cast<double>().norm();
-  d.value = sum / static_cast<double>(kept.size());
-  d.support = kept.size();
-  return d;
+  return meanOverKeptPairs(match, outlier_m, [&](Eigen::Index i) {
+    return static_cast<double>((c.colour_demo.col(i) - c.colour_live.col(i)).cast<double>().norm());
+  });
 }
 
 DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& live, const cv::Mat& flow,
