@@ -1,11 +1,7 @@
-# nodes/: the task nodes that bind the engine to the servo library and the robot.
+# nodes/: the task layer that binds the engine to the servo library and the robot. It never links
+# the simulation: a node sees only what a real robot sees (tests/nodes checks this).
 file(GLOB_RECURSE nodes_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(nodes_sources)
-  add_library(servotree_nodes SHARED ${nodes_sources})
-  target_include_directories(servotree_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(servotree_nodes PUBLIC servotree::engine)
-else()
-  add_library(servotree_nodes INTERFACE)
-  target_link_libraries(servotree_nodes INTERFACE servotree::engine)
-endif()
+add_library(servotree_nodes SHARED ${nodes_sources})
 add_library(servotree::nodes ALIAS servotree_nodes)
+target_include_directories(servotree_nodes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(servotree_nodes PUBLIC servotree::engine servotree::servo servotree::robot)

@@ -19,7 +19,8 @@ void BM_Ranking(benchmark::State& state, DistanceKind kind, const std::string& s
   }
   const DemoSet set = DemoSet::fromDemonstrations(std::move(demos));
   auto flow = makeOpticalFlow(spec);
-  const Mlp mlp({3, 64, 64, 32, 1}, 0);
+  Mlp mlp({3, 64, 64, 32, 1}, 0);
+  mlp.setInputNames({kLearnedInputNames[0], kLearnedInputNames[1], kLearnedInputNames[2]});
   SelectionParams params;
   params.distance = kind;
   params.mlp = &mlp;

@@ -1,11 +1,14 @@
 // `servotree record`: runs the scripted expert in the simulation and saves the episode as one
-// demonstration folder (docs/demo-format.md), optionally with a video for a person to watch.
+// demonstration folder (docs/demo-format.md), optionally with a video for a person to watch; with
+// --seeds it records a pool of them (record_pool.hpp).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/videoio.hpp>
 
 #include "args.hpp"
 #include "command.hpp"
+#include "record_pool.hpp"
 #include "recording_to_demo.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/recorder.hpp"
@@ -14,22 +17,123 @@
 namespace servotree::cli {
 namespace {
 
-int runRecord(const std::vector<std::string>& args) {
+struct PoolOptions {
+  std::string seeds, objects, jobs;
+  bool dry_run = false;
+};
+
+int runPool(const std::string& scene_name, const std::string& out, const std::string& resolution, bool seeds_given,
+            const PoolOptions& pool_options) {
+  if (out.empty()) {
+    std::cerr << "servotree record: --out is required\n";
+    return kInvalidInput;
+  }
+  if (!seeds_given) {
+    std::cerr << "servotree record: --objects needs --seeds (e.g. --seeds 0-9)\n";
+    return kInvalidInput;
+  }
+  pool::PoolRequest request;
+  request.dir = out;
+  request.dry_run = pool_options.dry_run;
+  std::vector<std::uint64_t> seeds;
+  std::string error;
+  if (!pool::parseSeedList(pool_options.seeds, seeds, error)) {
+    std::cerr << "servotree record: --seeds '" << pool_options.seeds << "': " << error << "\n";
+    return kInvalidInput;
+  }
+  long workers = 1;
+  if (!pool_options.jobs.empty() && (!parseLong(pool_options.jobs, workers) || workers < 1 || workers > 256)) {
+    std::cerr << "servotree record: -j '" << pool_options.jobs << "' is not a number of workers from 1 to 256\n";
+    return kInvalidInput;
+  }
+  request.workers = static_cast<int>(workers);
+  if (!sim_util::parseResolution(resolution, request.settings.width_px, request.settings.height_px)) {
+    std::cerr << "servotree record: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
+    return kInvalidInput;
+  }
+  try {
+    const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    std::vector<std::string> objects;
+    const std::string objects_text = pool_options.objects.empty() ? "all" : pool_options.objects;
+    if (!pool::parseObjectList(objects_text, scene, objects, error)) {
+      std::cerr << "servotree record: --objects '" << objects_text << "': " << error << "\n";
+      return kInvalidInput;
+    }
+    request.settings.scene = scene.name;
+    request.jobs = pool::makeJobs(seeds, objects);
+    return pool::recordPool(scene, request);
+  } catch (const sim::SceneError& e) {
+    std::cerr << "servotree record: " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::exception& e) {
+    std::cerr << "servotree record: " << e.what() << "\n";
+    return kFailure;
+  }
+}
+
+int runRecord(const std::vector<std::string>& raw_args) {
+  // `-j N` is how everyone spells a worker count; the parser knows long options only.
+  std::vector<std::string> args;
+  for (const std::string& a : raw_args) {
+    if (a == "-j") {
+      args.push_back("--jobs");
+    } else if (a.size() > 2 && a.compare(0, 2, "-j") == 0) {
+      args.push_back("--jobs");
+      args.push_back(a.substr(2));
+    } else {
+      args.push_back(a);
+    }
+  }
   std::string scene_name = "shape_sorting", object, seed_text = "0", out, resolution = "256x256", video;
   bool overwrite = false, keep_failed = false;
-  ArgParser parser("servotree record --object NAME --out DIR [options]",
+  PoolOptions pool_options;
+  ArgParser parser("servotree record --object NAME --seed N --out DIR [options]\n"
+                   "       servotree record --seeds A-B --objects all|NAME,... --out POOL [-j N] [options]",
                    "Runs the scripted expert on one block of a simulated scene and saves the episode\n"
                    "as a demonstration folder (docs/demo-format.md). Exit status: 0 saved, 1 the expert\n"
-                   "failed (nothing saved unless --keep-failed), 2 invalid input.");
+                   "failed (nothing saved unless --keep-failed), 2 invalid input.\n"
+                   "With --seeds, records a pool: one demo per seed and block in POOL/<object>_<seed>,\n"
+                   "listed in POOL/index.json. A rerun keeps the complete demos and records the rest.\n"
+                   "Exit status: 0 every demo present, 1 some expert episode failed, 2 invalid input.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene name in sim/scenes or a scene file (default shape_sorting)");
   parser.option("--object", &object, "NAME", "block to pick and insert (e.g. square, circle, triangle)");
   parser.option("--seed", &seed_text, "N", "scene seed (default 0)");
-  parser.option("--out", &out, "DIR", "demonstration folder to create");
+  parser.option("--out", &out, "DIR", "demonstration folder to create (a pool: the pool's folder)");
   parser.option("--resolution", &resolution, "WxH", "wrist camera resolution (default 256x256)");
   parser.option("--video", &video, "FILE.mp4", "also write a video: scene camera and wrist camera side by side");
   parser.flag("--overwrite", &overwrite, "replace an existing demonstration folder");
   parser.flag("--keep-failed", &keep_failed, "save the episode even when the expert failed");
+  parser.option("--seeds", &pool_options.seeds, "LIST", "pool: scene seeds, A-B, A,B,C or a mix (0-4,7)");
+  parser.option("--objects", &pool_options.objects, "LIST", "pool: 'all' (default) or blocks, e.g. square,circle");
+  parser.option("--jobs", &pool_options.jobs, "N", "pool: worker processes, also -j N (default 1)");
+  parser.flag("--dry-run", &pool_options.dry_run, "pool: list what would be recorded or kept, record nothing");
   if (auto exit_code = parser.parseOrExit(args, "servotree record")) return *exit_code;
+  // Whether an option was given at all: `--seeds ''` is a pool with a bad seed list.
+  auto given = [&args](const std::string& name) {
+    return std::any_of(args.begin(), args.end(), [&name](const std::string& a) {
+      return a == name || a.compare(0, name.size() + 1, name + "=") == 0;
+    });
+  };
+  const bool seed_given = given("--seed");
+  if (given("--seeds") || given("--objects")) {
+    const char* single_only = !object.empty()      ? "--object"
+                              : seed_given         ? "--seed"
+                              : !video.empty()     ? "--video"
+                              : overwrite          ? "--overwrite"
+                              : keep_failed        ? "--keep-failed"
+                                                   : nullptr;
+    if (single_only) {
+      std::cerr << "servotree record: " << single_only
+                << " is for one demo; a pool takes --seeds and --objects and never overwrites or keeps failed "
+                   "episodes\n";
+      return kInvalidInput;
+    }
+    return runPool(scene_name, out, resolution, given("--seeds"), pool_options);
+  }
+  if (!pool_options.jobs.empty() || pool_options.dry_run) {
+    std::cerr << "servotree record: " << (pool_options.dry_run ? "--dry-run" : "-j") << " needs --seeds (a pool)\n";
+    return kInvalidInput;
+  }
   std::uint64_t seed = 0;
   int width = 0, height = 0;
   if (object.empty() || out.empty()) {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "robot_to_servo.hpp"
+#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/keyframes.hpp"
 #include "servotree/sim/recorder.hpp"
@@ -19,7 +19,7 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
   demo.task = rec.scene;
   demo.scene_seed = rec.seed;
   demo.target_object = rec.object;
-  demo.intrinsics = toServoIntrinsics(rec.intrinsics);
+  demo.intrinsics = nodes::toServoIntrinsics(rec.intrinsics);
   demo.T_tcp_cam = rec.T_tcp_cam;
   for (const sim::RecordedFrame& f : rec.frames) {
     servo::DemoFrame d;
@@ -30,6 +30,8 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
     d.rgb = f.observation.rgb;
     d.depth_m = f.observation.depth_m;
     d.mask = f.foreground_mask;
+    d.mask_anchor = f.mask_shows_place ? servo::MaskAnchor::Place : servo::MaskAnchor::Object;
+    d.servo_target = f.servo_target;
     demo.frames.push_back(std::move(d));
   }
   servo::markKeyframes(demo);  // the format's one keyframe rule (servo/keyframes.hpp)

@@ -9,8 +9,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "robot_to_servo.hpp"
+#include "live_scene.hpp"
+#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/robot/pose.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/demo_keyframe.hpp"
@@ -25,13 +27,22 @@
 
 namespace servotree::cli::sim_util {
 
-/// The first keyframe the grasp part servoes to (SequenceTracker's plan: the part's first frame).
+/// The frames a part servoes to, in order (SequenceTracker's plan).
+inline std::vector<std::size_t> servoedKeyframes(const servo::Demonstration& demo, servo::OpticalFlow& flow,
+                                                 const std::string& part = "grasp") {
+  const servo::SequenceTracker tracker(demo, part, flow);
+  std::vector<std::size_t> frames;
+  for (const servo::PlanItem& item : tracker.plan())
+    if (item.kind == servo::PlanItem::Kind::Servo) frames.push_back(item.frame);
+  return frames;
+}
+
+/// The first keyframe the grasp part servoes to.
 inline std::size_t firstServoedKeyframe(const servo::Demonstration& demo, servo::OpticalFlow& flow,
                                         const std::string& part = "grasp") {
-  const servo::SequenceTracker tracker(demo, part, flow);
-  for (const servo::PlanItem& item : tracker.plan())
-    if (item.kind == servo::PlanItem::Kind::Servo) return item.frame;
-  throw std::invalid_argument("demo '" + demo.name + "' part '" + part + "' has no servoed keyframe");
+  const std::vector<std::size_t> frames = servoedKeyframes(demo, flow, part);
+  if (frames.empty()) throw std::invalid_argument("demo '" + demo.name + "' part '" + part + "' has no servoed keyframe");
+  return frames.front();
 }
 
 /// Start displacement of one trial: TCP moved by (dx, dy) in the base plane and turned by dyaw
@@ -70,6 +81,8 @@ struct TrialResult {
   double rotation_error_deg = NAN;  ///< final full rotation distance
   double last_loss = NAN;         ///< loss of the last fitted correction
   double block_drift_mm = 0;      ///< how far the target block moved while servoing
+  std::uint64_t live_seed = 0;    ///< scene seed of the live world
+  BlockMove block_move;           ///< how the block was moved against the demo
 };
 
 inline double yawDifferenceDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -87,21 +100,27 @@ inline robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_per
   return report;
 }
 
-/// One trial in a fresh world of the demo's scene and seed. The TCP is commanded (never
-/// placed) to the displaced start, then servoed: observe -> KeyframeServo::step -> command the
-/// goal -> advance until reached, until the servo converges or gives up.
+/// One trial in a fresh live world (makeLiveScene: the demo's scene, or another seed with the
+/// block moved). The TCP is commanded (never placed) to the displaced start, then servoed:
+/// observe -> KeyframeServo::step -> command the goal -> advance until reached, until the servo
+/// converges or gives up. Errors are measured against the keyframe's pose relative to the block
+/// where it lies now (the demo's pose carried by the block's move).
 inline TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo, std::size_t frame,
                                  const std::string& object, const TrialOffset& offset, servo::OpticalFlow& flow,
-                                 const TrialParams& params = {}) {
+                                 const TrialParams& params = {}, const LiveSceneSpec& live_spec = {},
+                                 std::uint64_t seed = 0, int trial = 0) {
   TrialResult r;
-  sim::World world(scene, demo.scene_seed);
+  const int block = scene.blockIndex(object);
+  LiveScene live = makeLiveScene(scene, demo.scene_seed, block, live_spec, seed, trial);
+  r.live_seed = live.seed;
+  r.block_move = live.move;
+  sim::World& world = *live.world;
   sim::SimRobotOptions options;
   options.image_width_px = demo.intrinsics.width;
   options.image_height_px = demo.intrinsics.height;
   sim::SimRobot robot(world, options);
-  const int block = scene.blockIndex(object);
 
-  const Eigen::Isometry3d T_demo = demo.frames.at(frame).T_base_tcp;
+  const Eigen::Isometry3d T_demo = live.motion * demo.frames.at(frame).T_base_tcp;
   Eigen::Isometry3d T_start = T_demo;
   T_start.translation() += Eigen::Vector3d(offset.dx_m, offset.dy_m, 0);
   T_start.linear() = Eigen::AngleAxisd(offset.dyaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T_demo.linear();
@@ -126,7 +145,7 @@ inline TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demon
   const Eigen::Vector3d block_start = world.blockPose(block).translation();
   servo::KeyframeServo servo(servo::DemoKeyframe::fromDemo(demo, frame), params.threshold, flow, params.servo);
   for (;;) {
-    const servo::ServoStep step = servo.step(toServoObservation(robot.observe()));
+    const servo::ServoStep step = servo.step(nodes::toServoObservation(robot.observe()));
     r.steps = step.step;
     if (step.loss) r.last_loss = *step.loss;
     if (step.status == servo::ServoStatus::FitFailed) {

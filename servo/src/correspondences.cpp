@@ -24,8 +24,12 @@ Correspondences findCorrespondences(const RgbdView& demo, const cv::Mat& demo_ma
 
   cv::Mat mask = demo_mask;
   if (params.mask_erosion_px > 0) {
+    // Into a new image: `mask` shares demo_mask's pixels, and eroding in place would shrink the
+    // caller's mask a little more on every call.
+    cv::Mat eroded;
     const int k = 2 * params.mask_erosion_px + 1;
-    cv::erode(demo_mask, mask, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    cv::erode(demo_mask, eroded, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    mask = eroded;
   }
 
   struct Candidate {

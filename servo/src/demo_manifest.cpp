@@ -169,6 +169,17 @@ void parseManifest(const json& doc, const std::string& where, Demonstration& dem
     frame.keyframe = keyframe.get<bool>();
     frame.part = stringField(f, "part", at);
     if (frame.part.empty()) fail(at, "field 'part' must not be empty");
+    if (version >= 2) {
+      const std::string anchor = stringField(f, "mask_anchor", at);
+      if (anchor == "object") frame.mask_anchor = MaskAnchor::Object;
+      else if (anchor == "place") frame.mask_anchor = MaskAnchor::Place;
+      else fail(at, "field 'mask_anchor' is \"" + anchor + "\", expected \"object\" or \"place\"");
+      const json& servo_target = field(f, "servo_target", at);
+      if (!servo_target.is_boolean()) fail(at, "field 'servo_target' must be true or false");
+      frame.servo_target = servo_target.get<bool>();
+    }
+    // Version 1 recorded the object to pick in every frame's mask and no servo targets: the
+    // defaults (anchor "object", no target) say exactly that.
     demo.frames.push_back(std::move(frame));
   }
 }
@@ -193,7 +204,9 @@ json writeManifest(const Demonstration& demo) {
                       {"gripper_command", toString(f.gripper_command)},
                       {"gripper_width_m", f.gripper_width_m},
                       {"keyframe", f.keyframe},
-                      {"part", f.part}});
+                      {"part", f.part},
+                      {"mask_anchor", toString(f.mask_anchor)},
+                      {"servo_target", f.servo_target}});
   }
   doc["frames"] = std::move(frames);
   return doc;

@@ -21,6 +21,10 @@ const char* toString(GripperCommand command) {
   return command == GripperCommand::Close ? "close" : "open";
 }
 
+const char* toString(MaskAnchor anchor) {
+  return anchor == MaskAnchor::Place ? "place" : "object";
+}
+
 std::vector<std::size_t> Demonstration::keyframeIndices() const {
   std::vector<std::size_t> indices;
   for (std::size_t i = 0; i < frames.size(); ++i)

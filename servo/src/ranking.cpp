@@ -1,9 +1,10 @@
 #include "servotree/servo/ranking.hpp"
 
 #include <algorithm>
-#include <numeric>
-#include <random>
+#include <cstdint>
+#include <iterator>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "servotree/servo/flow_image.hpp"
@@ -43,32 +44,116 @@ std::vector<std::size_t> Ranking::order() const {
   return idx;
 }
 
+namespace {
+
+std::string join(const std::vector<std::string>& items, std::size_t max_items = 20) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
+  if (items.size() > max_items) out += ", ... " + std::to_string(items.size() - max_items) + " more";
+  return out + "]";
+}
+
+bool contains(const std::vector<std::string>& items, const std::string& value) {
+  return std::find(items.begin(), items.end(), value) != items.end();
+}
+
+// What was asked and what the set holds, so a misconfigured tree can be fixed from the message.
+std::string describe(const CandidateFilter& filter, const DemoSet& demos) {
+  std::vector<std::string> asked;
+  if (!filter.objects.empty()) asked.push_back("objects " + join(filter.objects));
+  if (!filter.names.empty()) asked.push_back("names " + join(filter.names));
+  if (!filter.part.empty()) asked.push_back("part '" + filter.part + "'");
+  std::string out = "asked for ";
+  for (std::size_t i = 0; i < asked.size(); ++i) out += (i ? ", " : "") + asked[i];
+  if (asked.empty()) out += "any demo";
+  out += "; the set holds " + std::to_string(demos.size()) + " demos with objects " + join(demos.objects()) +
+         " and parts " + join(demos.parts());
+  if (!filter.names.empty()) {
+    std::vector<std::string> names;
+    for (const DemoSetEntry& e : demos.entries()) names.push_back(e.demo.name);
+    out += ", named " + join(names);
+  }
+  return out;
+}
+
+// splitmix64's finaliser: a cheap, well-mixed, platform-independent hash step, so a (seed, draw)
+// pair picks the same demo with every compiler and standard library.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// Hashing the demo-set index (not the candidate's position) keeps a demo's score independent of
+// which other demos the filter drops.
+double randomScore(std::uint64_t seed, std::uint64_t draw, std::size_t index) {
+  const std::uint64_t h = mix(mix(mix(seed) ^ draw) ^ static_cast<std::uint64_t>(index));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+void checkLearnedNetwork(const Mlp& mlp) {
+  const std::vector<std::string>& names = mlp.inputNames();
+  const std::vector<std::string> expected(std::begin(kLearnedInputNames), std::end(kLearnedInputNames));
+  if (names == expected) return;
+  throw std::invalid_argument("learned selection distance: the network takes " + std::to_string(names.size()) +
+                              " inputs named " + join(names) + " but selection feeds " + join(expected) +
+                              ", in this order; train it on a CSV whose columns are these names");
+}
+
+std::vector<std::size_t> filterCandidates(const DemoSet& demos, const CandidateFilter& filter) {
+  if (demos.empty()) throw std::invalid_argument("demo selection: the demo set is empty");
+  std::vector<std::string> unknown;
+  const std::vector<std::string> objects = demos.objects();
+  for (const std::string& o : filter.objects)
+    if (!contains(objects, o)) unknown.push_back("object '" + o + "'");
+  for (const std::string& n : filter.names)
+    if (!demos.find(n)) unknown.push_back("name '" + n + "'");
+  if (!filter.part.empty() && !contains(demos.parts(), filter.part)) unknown.push_back("part '" + filter.part + "'");
+  if (!unknown.empty()) {
+    std::string what;
+    for (std::size_t i = 0; i < unknown.size(); ++i) what += (i ? ", " : "") + unknown[i];
+    throw std::invalid_argument("demo selection: no demo has " + what + " (" + describe(filter, demos) + ")");
+  }
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    const Demonstration& d = demos[i].demo;
+    if (!filter.objects.empty() && !contains(filter.objects, d.target_object)) continue;
+    if (!filter.names.empty() && !contains(filter.names, d.name)) continue;
+    if (!filter.part.empty() && !demos.partStart(i, filter.part)) continue;
+    kept.push_back(i);
+  }
+  if (kept.empty())
+    throw std::invalid_argument("demo selection: no demo passes the whole filter (" + describe(filter, demos) + ")");
+  return kept;
+}
+
 Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, OpticalFlow& flow, const SelectionParams& params) {
   if (params.distance == DistanceKind::Learned) {
     if (!params.mlp) throw std::invalid_argument("rankDemonstrations: the learned distance needs a network (SelectionParams::mlp)");
-    if (params.mlp->inputCount() != 3)
-      throw std::invalid_argument("rankDemonstrations: the learned distance's network must take 3 inputs, this one takes " +
-                                  std::to_string(params.mlp->inputCount()));
+    checkLearnedNetwork(*params.mlp);
   }
+  const std::vector<std::size_t> kept = filterCandidates(demos, params.filter);
   Ranking ranking;
-  std::mt19937_64 rng(params.random_seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const bool needs_fit = params.distance == DistanceKind::PointQuality || params.distance == DistanceKind::ColourQuality ||
                          params.distance == DistanceKind::Learned;
   const bool needs_reprojection = params.distance == DistanceKind::Reprojection || params.distance == DistanceKind::Learned;
 
   const cv::Mat live_gray = params.distance == DistanceKind::Random ? cv::Mat() : flowInputGray(live.rgb);
-  for (std::size_t i = 0; i < demos.size(); ++i) {
+  for (const std::size_t i : kept) {
     const DemoSetEntry& entry = demos[i];
     CandidateScore c;
     c.index = i;
+    c.frame = params.filter.part.empty() ? 0 : *demos.partStart(i, params.filter.part);
     c.name = entry.demo.name;
     if (params.distance == DistanceKind::Random) {
-      c.score = uniform(rng);  // nothing else to compute: the baseline ignores the images
+      c.score = randomScore(params.random_seed, params.random_draw, i);  // the baseline ignores the images
       ranking.candidates.push_back(std::move(c));
       continue;
     }
-    const DemoKeyframe target = DemoKeyframe::fromDemo(entry.demo, 0, entry.first_gray);
+    const DemoKeyframe target = demos.target(i, c.frame);
     FrameMatch match;
     if (needs_fit) {
       match = matchFrame(target, live, flow, params.match);
@@ -104,10 +189,11 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
     if (params.keep_diagnostics) c.match = std::move(match);
     ranking.candidates.push_back(std::move(c));
   }
-  for (const CandidateScore& c : ranking.candidates)
-    if (c.score < std::numeric_limits<double>::infinity() &&
-        (!ranking.best || c.score < ranking.candidates[*ranking.best].score))
-      ranking.best = c.index;
+  for (std::size_t k = 0; k < ranking.candidates.size(); ++k) {
+    const double score = ranking.candidates[k].score;
+    if (score < std::numeric_limits<double>::infinity() && (!ranking.best || score < ranking.candidates[*ranking.best].score))
+      ranking.best = k;
+  }
   return ranking;
 }
 

@@ -130,6 +130,8 @@ struct World::Impl {
   bool fault_open = false;  // fingers forced open despite the close command
   int faults = 0;
   double close_start_time = -1;
+  double held_tcp_z = NAN;
+  double fault_delay = 0;   // drawn delay, counted from lift-off (kCarry)  // TCP height when the fingers were found holding (kCarry), NaN if not
 
   Impl(const SceneSpec& s, std::uint64_t sd, const GripperSpec& g) : scene(s), seed(sd), gripper(g) {
     dt = 1.0 / scene.physics.rate_hz;
@@ -490,13 +492,30 @@ struct World::Impl {
 
   double width() const { return arm->getJointPos(7) + arm->getJointPos(8); }
 
+  JointVector jointPositionsNow() const {
+    JointVector q;
+    for (int i = 0; i < 7; ++i) q[i] = arm->getJointPos(i);
+    return q;
+  }
+
   void updateFault(double t) {
-    if (!close_cmd || fault_open) return;
-    if (fault_time < 0 && close_start_time >= 0 && t - close_start_time > 0.25 && width() > 0.004 && fault_rng) {
-      // A block is held: decide once per grasp whether (and when) the gripper lets go.
+    if (!close_cmd || fault_open || !fault_rng) return;
+    if (close_start_time >= 0 && t - close_start_time > 0.25 && width() > 0.004) {
+      // Something is held: decide once per grasp whether the gripper lets go.
       close_start_time = -1;
-      if (fault_rng->bernoulli(fault.probability))
-        fault_time = t + fault_rng->uniform(fault.min_delay_s, fault.max_delay_s);
+      if (fault_rng->bernoulli(fault.probability)) {
+        const double delay = fault_rng->uniform(fault.min_delay_s, fault.max_delay_s);
+        if (fault.window == FaultWindow::kAfterGrasp) fault_time = t + delay;
+        else {
+          held_tcp_z = PandaModel::forwardTcp(jointPositionsNow()).translation().z();
+          fault_delay = delay;
+        }
+      }
+    }
+    if (!std::isnan(held_tcp_z) &&
+        PandaModel::forwardTcp(jointPositionsNow()).translation().z() > held_tcp_z + fault.lift_off_m) {
+      fault_time = t + fault_delay;  // lift-off: the carry starts now
+      held_tcp_z = NAN;
     }
     if (fault_time >= 0 && t >= fault_time) {
       fault_open = true;
@@ -575,11 +594,7 @@ Eigen::Isometry3d World::holePose(int h) const {
 }
 double World::lidTopZ() const { return impl_->scene.box.outer_size_m.z(); }
 
-JointVector World::jointPositions() const {
-  JointVector q;
-  for (int i = 0; i < 7; ++i) q[i] = impl_->arm->getJointPos(i);
-  return q;
-}
+JointVector World::jointPositions() const { return impl_->jointPositionsNow(); }
 JointVector World::jointVelocities() const {
   JointVector qd;
   for (int i = 0; i < 7; ++i) qd[i] = impl_->arm->getJointVel(i);
@@ -596,6 +611,7 @@ void World::commandGripper(bool close) {
   if (close && !impl_->close_cmd) impl_->close_start_time = time();
   if (!close) {
     impl_->fault_time = -1;
+    impl_->held_tcp_z = NAN;
     impl_->fault_open = false;
   }
   impl_->close_cmd = close;
@@ -609,6 +625,7 @@ bool World::gripperMoving() const {
 void World::setFault(const FaultSpec& f) {
   if (!(f.probability >= 0 && f.probability <= 1)) throw std::invalid_argument("fault probability must be in [0, 1]");
   if (!(f.min_delay_s >= 0 && f.max_delay_s >= f.min_delay_s)) throw std::invalid_argument("fault delays must satisfy 0 <= min <= max");
+  if (!(f.lift_off_m > 0)) throw std::invalid_argument("fault lift_off_m must be positive");
   impl_->fault = f;
   impl_->fault_rng = std::make_unique<Rng>(f.seed);
 }

@@ -194,7 +194,7 @@ TEST_F(ServoDemoStore, EachManifestFieldIsChecked) {
       {"format", [](nlohmann::json& d) { d["format"] = "flowcontrol"; },
        " (demo.json): field 'format' must be \"servotree-demo\""},
       {"version", [](nlohmann::json& d) { d["format_version"] = 99; },
-       " (demo.json): format_version 99 is not supported (this build reads 1..1)"},
+       " (demo.json): format_version 99 is not supported (this build reads 1..2)"},
       {"task", [](nlohmann::json& d) { d.erase("task"); }, " (demo.json): missing field 'task'"},
       {"seed", [](nlohmann::json& d) { d["scene_seed"] = -3; },
        " (demo.json): field 'scene_seed' must be a non-negative integer"},

@@ -115,6 +115,20 @@ TEST(ServoCorrespondences, MaskErosionDropsTheOutline) {
   }
 }
 
+TEST(ServoCorrespondences, MaskErosionLeavesTheCallersMaskAlone) {
+  const CameraIntrinsics K = defaultIntrinsics(64, 64);
+  const RenderedView demo = render(blockScene(true, false), K, cameraLookingDown(0.0, 0.0, 0.25));
+  const cv::Mat zero_flow(64, 64, CV_32FC2, cv::Scalar(0, 0));
+  const cv::Mat mask = demo.mask(1);
+  const cv::Mat before = mask.clone();
+  CorrespondenceParams p;
+  p.mask_erosion_px = 1;
+  const std::size_t first = findCorrespondences(demo.view, mask, demo.view, zero_flow, {}, p).size();
+  const std::size_t second = findCorrespondences(demo.view, mask, demo.view, zero_flow, {}, p).size();
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(cv::countNonZero(mask != before), 0);
+}
+
 TEST(ServoCorrespondences, ThinningIsSeededAndExact) {
   const CameraIntrinsics K = defaultIntrinsics(64, 64);
   const RenderedView demo = render(blockScene(true, false), K, cameraLookingDown(0.0, 0.0, 0.25));

@@ -1,5 +1,7 @@
 // Demo-selection distances and ranking on rendered scenes: the demo of the block that is in
-// view ranks above the demo of a block that is not, for every distance.
+// view ranks above the demo of a block that is not, for every distance; candidate filters,
+// part frames read on demand, the seeded random draw and the learned network's input check.
+#include <map>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -8,7 +10,9 @@
 #include "servotree/servo/mlp_training.hpp"
 #include "servotree/servo/ranking.hpp"
 #include "servotree/servo/selection_distances.hpp"
+#include "support/grasp_demo.hpp"
 #include "support/servo_world.hpp"
+#include "support/temp_dir.hpp"
 
 namespace servotree::servo {
 namespace {
@@ -35,11 +39,31 @@ class ServoSelection : public ::testing::Test {
     flow_ = makeOpticalFlow("dis");
   }
 
-  Ranking rank(DistanceKind kind, const Mlp* mlp = nullptr) {
+  Ranking rank(DistanceKind kind, const Mlp* mlp = nullptr, const CandidateFilter& filter = {}) {
     SelectionParams p;
     p.distance = kind;
     p.mlp = mlp;
+    p.filter = filter;
     return rankDemonstrations(live_world_.observe(), DemoSet::fromDemonstrations({blue_, yellow_}), *flow_, p);
+  }
+
+  // The invalid_argument message of ranking {blue, yellow} with `filter`, or "" if none is thrown.
+  std::string filterError(const CandidateFilter& filter) {
+    try {
+      rank(DistanceKind::Reprojection, nullptr, filter);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  std::string learnedError(const Mlp& mlp) {
+    try {
+      rank(DistanceKind::Learned, &mlp);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
   }
 
   Demonstration yellow_, blue_;
@@ -148,6 +172,168 @@ TEST_F(ServoSelection, NoFitGivesInfiniteScoreWithAReason) {
   EXPECT_NE(r.candidates[0].note.find("too few points"), std::string::npos) << r.candidates[0].note;
   const Eigen::Vector3d x = learnedInputs(r.candidates[0].point_quality, r.candidates[0].colour_quality, r.candidates[0].reprojection);
   EXPECT_DOUBLE_EQ(x[0], 0.005);
+}
+
+TEST_F(ServoSelection, ObjectFilterRanksOnlyThatObjectsDemos) {
+  CandidateFilter only_blue;
+  only_blue.objects = {"object_2"};
+  const Ranking r = rank(DistanceKind::Reprojection, nullptr, only_blue);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].name, "blue");
+  EXPECT_EQ(r.candidates[0].index, 0u);
+  // The only candidate is the pick even though it matches the live view badly.
+  EXPECT_EQ(r.best, std::optional<std::size_t>(0));
+
+  CandidateFilter both;
+  both.objects = {"object_1", "object_2"};
+  EXPECT_EQ(rank(DistanceKind::Reprojection, nullptr, both).candidates.size(), 2u);
+}
+
+TEST_F(ServoSelection, NameFilterKeepsSetIndicesAndBestIsAPositionInCandidates) {
+  CandidateFilter only_yellow;
+  only_yellow.names = {"yellow"};
+  const Ranking r = rank(DistanceKind::PointQuality, nullptr, only_yellow);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].index, 1u);  // yellow is the second demo of the set
+  EXPECT_EQ(r.candidates[0].frame, 0u);
+  EXPECT_EQ(r.best, std::optional<std::size_t>(0));
+  EXPECT_EQ(r.order(), (std::vector<std::size_t>{0}));
+}
+
+TEST_F(ServoSelection, UnknownFilterValuesListWhatTheSetHolds) {
+  CandidateFilter object;
+  object.objects = {"object_9"};
+  std::string e = filterError(object);
+  EXPECT_NE(e.find("no demo has object 'object_9'"), std::string::npos) << e;
+  EXPECT_NE(e.find("asked for objects [object_9]"), std::string::npos) << e;
+  EXPECT_NE(e.find("objects [object_2, object_1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("parts [grasp]"), std::string::npos) << e;
+
+  CandidateFilter part;
+  part.part = "insert";
+  e = filterError(part);
+  EXPECT_NE(e.find("no demo has part 'insert'"), std::string::npos) << e;
+  EXPECT_NE(e.find("parts [grasp]"), std::string::npos) << e;
+
+  CandidateFilter name;
+  name.names = {"yellow", "red"};
+  e = filterError(name);
+  EXPECT_NE(e.find("no demo has name 'red'"), std::string::npos) << e;
+  EXPECT_EQ(e.find("'yellow'"), std::string::npos) << e;
+  EXPECT_NE(e.find("named [blue, yellow]"), std::string::npos) << e;
+}
+
+TEST_F(ServoSelection, FilterThatKeepsNoDemoSaysWhatWasAsked) {
+  CandidateFilter filter;
+  filter.objects = {"object_1"};
+  filter.names = {"blue"};
+  const std::string e = filterError(filter);
+  EXPECT_NE(e.find("no demo passes the whole filter"), std::string::npos) << e;
+  EXPECT_NE(e.find("asked for objects [object_1], names [blue]"), std::string::npos) << e;
+  EXPECT_NE(e.find("2 demos with objects [object_2, object_1] and parts [grasp]"), std::string::npos) << e;
+
+  EXPECT_THROW(rankDemonstrations(live_world_.observe(), DemoSet::fromDemonstrations({}), *flow_, SelectionParams()),
+               std::invalid_argument);
+}
+
+TEST_F(ServoSelection, PartFilterComparesThePartsFirstFrameReadOnDemand) {
+  // On disk: the yellow grasp demo (parts grasp 0-5, lift 6-8) and the one-frame blue demo.
+  ServoWorld world;
+  world.scene = blockScene(true, false);
+  const Demonstration grasp = makeGraspDemo(world);
+  testing::TempDir temp("selection-parts");
+  saveDemonstration(grasp, temp.path() / "a_grasp_yellow");
+  saveDemonstration(blue_, temp.path() / "b_blue");
+  const DemoSet set = DemoSet::load(temp.path());
+  EXPECT_EQ(set.parts(), (std::vector<std::string>{"grasp", "lift"}));
+  EXPECT_EQ(set.partStart(0, "lift"), std::optional<std::size_t>(6));
+  EXPECT_EQ(set.partStart(1, "lift"), std::nullopt);
+
+  live_world_.T_base_tcp = grasp.frames[6].T_base_tcp;
+  SelectionParams p;
+  p.filter.part = "lift";
+  const Ranking lift = rankDemonstrations(live_world_.observe(), set, *flow_, p);
+  ASSERT_EQ(lift.candidates.size(), 1u);
+  EXPECT_EQ(lift.candidates[0].name, "a_grasp_yellow");
+  EXPECT_EQ(lift.candidates[0].frame, 6u);
+  // The live view is where frame 6 was recorded, so it reprojects better than frame 0 does.
+  p.filter.part = "grasp";
+  const Ranking first = rankDemonstrations(live_world_.observe(), set, *flow_, p);
+  ASSERT_EQ(first.candidates.size(), 2u);
+  EXPECT_EQ(first.candidates[0].frame, 0u);
+  EXPECT_LT(lift.candidates[0].score, 0.5 * first.candidates[0].score);
+
+  // Frame 6 came from the folder, is kept for the next call, and the entry still holds frame 0 only.
+  const DemoKeyframe a = set.target(0, 6);
+  const DemoKeyframe b = set.target(0, 6);
+  EXPECT_EQ(a.view.rgb.data, b.view.rgb.data);
+  EXPECT_EQ(cv::norm(a.view.rgb, grasp.frames[6].rgb, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.mask, grasp.frames[6].mask, cv::NORM_INF), 0.0);
+  EXPECT_TRUE(set[0].demo.frames[6].rgb.empty());
+  EXPECT_EQ(set.target(0, 0).gray.data, set[0].first_gray.data);
+  EXPECT_THROW(set.target(0, 9), std::out_of_range);
+
+  // A set built in memory gives the same frame from its copy.
+  const DemoSet memory = DemoSet::fromDemonstrations({grasp});
+  EXPECT_EQ(cv::norm(memory.target(0, 6).view.rgb, grasp.frames[6].rgb, cv::NORM_INF), 0.0);
+}
+
+TEST_F(ServoSelection, RandomDrawIsUniformOverCandidatesAndRepeatable) {
+  Demonstration a = blue_, b = yellow_, c = blue_;
+  a.name = "a";
+  b.name = "b";
+  c.name = "c";
+  const DemoSet set = DemoSet::fromDemonstrations({a, b, c});
+  const Observation live = live_world_.observe();
+  SelectionParams p;
+  p.distance = DistanceKind::Random;
+  const auto pick = [&](std::uint64_t draw) {
+    p.random_draw = draw;
+    const Ranking r = rankDemonstrations(live, set, *flow_, p);
+    return r.candidates.at(r.best.value()).index;
+  };
+  std::map<std::size_t, int> count;
+  std::vector<std::size_t> picks;
+  for (std::uint64_t draw = 0; draw < 200; ++draw) {
+    picks.push_back(pick(draw));
+    ++count[picks.back()];
+  }
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_GE(count[i], 40) << "demo " << i;
+  for (std::uint64_t draw = 0; draw < 200; ++draw) EXPECT_EQ(pick(draw), picks[draw]) << draw;
+
+  // Filtered out demos are never picked, and a demo's score does not depend on the others.
+  p.random_draw = 7;
+  const Ranking all = rankDemonstrations(live, set, *flow_, p);
+  p.filter.names = {"a", "c"};
+  for (std::uint64_t draw = 0; draw < 20; ++draw) EXPECT_NE(pick(draw), 1u) << draw;
+  p.random_draw = 7;
+  const Ranking ac = rankDemonstrations(live, set, *flow_, p);
+  ASSERT_EQ(ac.candidates.size(), 2u);
+  EXPECT_EQ(ac.candidates[1].index, 2u);
+  EXPECT_EQ(ac.candidates[1].score, all.candidates[2].score);
+}
+
+TEST_F(ServoSelection, LearnedDistanceChecksTheWeightFilesInputNamesAndOrder) {
+  testing::TempDir temp("selection-mlp");
+  Mlp shuffled({3, 8, 1}, 4);
+  shuffled.setInputNames({"reprojection", "point_quality_m", "colour_quality"});
+  shuffled.save(temp.path() / "shuffled.txt");
+  const Mlp loaded = Mlp::load(temp.path() / "shuffled.txt");
+  std::string e = learnedError(loaded);
+  EXPECT_NE(e.find("takes 3 inputs named [reprojection, point_quality_m, colour_quality]"), std::string::npos) << e;
+  EXPECT_NE(e.find("[point_quality_m, colour_quality, reprojection], in this order"), std::string::npos) << e;
+
+  Mlp two({2, 4, 1}, 4);
+  two.setInputNames({"point_quality_m", "colour_quality"});
+  e = learnedError(two);
+  EXPECT_NE(e.find("takes 2 inputs named [point_quality_m, colour_quality]"), std::string::npos) << e;
+
+  EXPECT_NE(learnedError(Mlp({3, 4, 1}, 4)).find("[x0, x1, x2]"), std::string::npos);  // never named
+
+  Mlp named({3, 8, 1}, 4);
+  named.setInputNames({kLearnedInputNames[0], kLearnedInputNames[1], kLearnedInputNames[2]});
+  named.save(temp.path() / "named.txt");
+  EXPECT_EQ(learnedError(Mlp::load(temp.path() / "named.txt")), "");
 }
 
 TEST(ServoSelectionNames, DistanceNamesParse) {

@@ -47,9 +47,10 @@ TEST_F(ServoSequence, PlanServoesStartAndPreGraspAndReplaysTheRest) {
   std::vector<std::pair<Kind, std::size_t>> got;
   for (const PlanItem& item : plan) got.emplace_back(item.kind, item.frame);
   const std::vector<std::pair<Kind, std::size_t>> expected = {
-      {Kind::Servo, 0}, {Kind::Replay, 3}, {Kind::Replay, 4}, {Kind::Servo, 4}, {Kind::Gripper, 4}, {Kind::Replay, 5}};
+      {Kind::Servo, 0}, {Kind::Replay, 3}, {Kind::Replay, 4}, {Kind::Servo, 4},
+      {Kind::Replay, 4}, {Kind::Gripper, 4}, {Kind::Replay, 5}};
   EXPECT_EQ(got, expected);
-  EXPECT_EQ(plan[4].command, GripperCommand::Close);
+  EXPECT_EQ(plan[5].command, GripperCommand::Close);
   EXPECT_DOUBLE_EQ(plan[3].threshold, ThresholdParams{}.tight);
   EXPECT_GT(plan[0].threshold, ThresholdParams{}.tight);
 }
@@ -62,7 +63,7 @@ TEST_F(ServoSequence, ReplaysThePartRelativeToWhereTheBlockNowIs) {
   demo_ = makeGraspDemo(world_);
   SequenceParams params;
   params.servo.match.check_consistency = true;
-  params.servo.match.correspondences.mask_erosion_px = 2;
+  params.servo.match.correspondences.mask_erosion_px = 4;
   const Eigen::Isometry3d M = Eigen::Translation3d(0.012, -0.008, 0.0) * Eigen::AngleAxisd(0.12, Eigen::Vector3d::UnitZ());
   for (Box& b : world_.scene.boxes) b.T_world_box = M * b.T_world_box;
   world_.T_base_tcp = gripperDown(0.025, 0.01, 0.29, 0.2 - 0.1);
@@ -86,6 +87,121 @@ TEST_F(ServoSequence, MissingBlockFailsWithAReason) {
   EXPECT_EQ(r.last.kind, TrackerActionKind::Failed);
   EXPECT_FALSE(r.last.reason.empty());
   EXPECT_TRUE(r.gripper.empty());  // it never got to the grasp
+}
+
+TEST_F(ServoSequence, FlaggedServoTargetsReplaceTheRuleAndAPartWithoutAStartServoAnchorsWhereItIs) {
+  demo_.frames[4].servo_target = true;  // only the pre-grasp frame
+  SequenceTracker tracker(demo_, "grasp", *flow_);
+  ASSERT_FALSE(tracker.plan().empty());
+  EXPECT_EQ(tracker.plan()[0].kind, Kind::Anchor);
+  // Before any servo converged, waypoints are the demo's own poses in the base frame.
+  world_.T_base_tcp = demo_.frames[0].T_base_tcp * Eigen::Translation3d(0.004, 0.0, 0.0);
+  ASSERT_EQ(tracker.plan()[1].kind, Kind::Replay);
+  for (int i = 0; i < 10; ++i) {
+    const TrackerAction a = tracker.step(world_.observe());
+    ASSERT_EQ(a.kind, TrackerActionKind::MoveTcp);
+    if (a.item != 1) break;  // the waypoint was reached; this is the next item's move
+    world_.T_base_tcp = a.T_base_tcp_goal;
+  }
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_.frames[tracker.plan()[1].frame].T_base_tcp), 1e-3);
+}
+
+TEST_F(ServoSequence, ServoingAFrameWhoseMaskShowsTheHeldObjectIsRefused) {
+  // A format 1 demo masks the block in the fingers; the frame before the release cannot be a target.
+  Demonstration demo = demo_;
+  demo.frames[8].gripper_command = GripperCommand::Open;  // a release after frame 7
+  try {
+    SequenceTracker tracker(demo, "lift", *flow_);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("held in the fingers"), std::string::npos) << e.what();
+  }
+  for (std::size_t i = 6; i < demo.frames.size(); ++i) demo.frames[i].mask_anchor = MaskAnchor::Place;
+  EXPECT_NO_THROW(SequenceTracker(demo, "lift", *flow_));
+}
+
+TEST_F(ServoSequence, ServoWaitsWhileTheArmMovesAndTheGripperUntilTheFingersSettle) {
+  world_.T_base_tcp = demo_.frames[0].T_base_tcp;
+  SequenceTracker tracker(demo_, "grasp", *flow_);
+  Observation moving = world_.observe();
+  moving.arm_at_rest = false;
+  const TrackerAction wait = tracker.step(moving);
+  EXPECT_EQ(wait.kind, TrackerActionKind::Wait);
+  EXPECT_EQ(wait.reason, "arm moving");
+  EXPECT_FALSE(wait.servo);
+
+  // Run to the gripper command, then let the fingers close over a few ticks.
+  TrackerAction a;
+  for (int i = 0; i < 100; ++i) {
+    a = tracker.step(world_.observe());
+    if (a.kind == TrackerActionKind::SetGripper) break;
+    if (a.kind == TrackerActionKind::MoveTcp) world_.T_base_tcp = a.T_base_tcp_goal;
+    ASSERT_NE(a.kind, TrackerActionKind::Failed) << a.reason;
+  }
+  ASSERT_EQ(a.kind, TrackerActionKind::SetGripper);
+  int waits = 0;
+  for (double width : {0.07, 0.06, 0.05, 0.045, 0.041, 0.041, 0.041, 0.041, 0.041}) {
+    Observation o = world_.observe();
+    o.gripper_width_m = width;
+    a = tracker.step(o);
+    if (a.kind != TrackerActionKind::Wait) break;
+    ++waits;
+  }
+  EXPECT_GE(waits, 7);  // 5 while closing, then 3 still ticks to call it settled
+  EXPECT_NE(a.kind, TrackerActionKind::Failed) << a.reason;
+  EXPECT_EQ(tracker.converged().size(), 2u);  // frame 0 and frame 4, with their steps
+  EXPECT_EQ(tracker.converged()[1].frame, 4u);
+  EXPECT_LT(*tracker.converged()[1].step.loss, tracker.converged()[1].base_threshold);
+}
+
+TEST_F(ServoSequence, TightKeyframesAreNotRelaxed) {
+  // Every move lands 3 mm off (replayed waypoints count as reached within 5 mm here), so the
+  // loss stays near 0.3: relaxed, the threshold would pass it within the step limit; a tight
+  // keyframe keeps its own threshold and fails instead.
+  SequenceParams params;
+  params.replay_tolerance_m = 0.005;
+  params.servo.step_limit = 30;
+  params.servo.relax_after_steps = 2;
+  world_.T_base_tcp = demo_.frames[4].T_base_tcp * Eigen::Translation3d(0.003, 0, 0);
+  demo_.frames[4].servo_target = true;
+  SequenceTracker tracker(demo_, "grasp", *flow_, params);
+  double largest_threshold = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const TrackerAction a = tracker.step(world_.observe());
+    if (a.servo && a.frame == 4) largest_threshold = std::max(largest_threshold, a.servo->threshold);
+    if (a.kind == TrackerActionKind::MoveTcp)
+      world_.T_base_tcp = a.T_base_tcp_goal * Eigen::Translation3d(0.003, 0, 0);
+    if (a.kind == TrackerActionKind::Failed || a.kind == TrackerActionKind::SetGripper) {
+      EXPECT_EQ(a.kind, TrackerActionKind::Failed);
+      break;
+    }
+  }
+  EXPECT_GT(largest_threshold, 0.0);
+  EXPECT_DOUBLE_EQ(largest_threshold, ThresholdParams{}.tight);
+}
+
+TEST_F(ServoSequence, HaltStopsAndResetStartsAgainLoadingTargetsOnlyWhenReached) {
+  std::vector<std::size_t> loaded;
+  Demonstration header = demo_;
+  for (DemoFrame& f : header.frames) f.rgb.release();
+  const KeyframeSource source = [&](std::size_t frame) {
+    loaded.push_back(frame);
+    return DemoKeyframe::fromDemo(demo_, frame);
+  };
+  world_.T_base_tcp = demo_.frames[0].T_base_tcp;
+  SequenceTracker tracker(header, "grasp", *flow_, {}, source);
+  EXPECT_TRUE(loaded.empty());
+  tracker.step(world_.observe());
+  EXPECT_EQ(loaded, (std::vector<std::size_t>{0}));
+  tracker.halt();
+  const TrackerAction halted = tracker.step(world_.observe());
+  EXPECT_EQ(halted.kind, TrackerActionKind::Failed);
+  EXPECT_EQ(halted.reason, "halted");
+  tracker.reset();
+  EXPECT_EQ(tracker.currentItem(), 0u);
+  EXPECT_NE(tracker.step(world_.observe()).kind, TrackerActionKind::Failed);
+  EXPECT_EQ(loaded, (std::vector<std::size_t>{0, 0}));
 }
 
 TEST_F(ServoSequence, ServoedFramesNeedImages) {

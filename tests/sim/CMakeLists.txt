@@ -3,17 +3,17 @@ servotree_add_test(test_sim
   LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.
 if(TARGET servotree_servo)
-  servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo)
+  servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo servotree_nodes)
   target_include_directories(test_sim_record PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
 endif()
 # The record and sim subcommands, run as a user would.
 if(TARGET servotree AND TARGET servotree_servo)
-  servotree_add_test(test_sim_cli SOURCES test_sim_cli.cpp LIBS servotree_servo)
+  servotree_add_test(test_sim_cli SOURCES test_sim_cli.cpp test_record_pool.cpp LIBS servotree_servo)
   add_dependencies(test_sim_cli servotree)
   target_compile_definitions(test_sim_cli PRIVATE SERVOTREE_CLI="$<TARGET_FILE:servotree>")
 endif()
 # Closed-loop servoing through the Robot interface (servo library + simulation).
 if(TARGET servotree_servo)
-  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_sim servotree_servo)
+  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_sim servotree_servo servotree_nodes)
   target_include_directories(test_servo_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
 endif()

@@ -66,6 +66,30 @@ TEST(Recorder, RecordsEveryFrameWithPartsGripperAndForeground) {
   EXPECT_TRUE(fg_seen);
 }
 
+TEST(Recorder, EachPartMasksItsOwnAnchorAndTheServoTargetsAreWherePrecisionMatters) {
+  const Recording& rec = smallRecording();
+  std::vector<std::size_t> targets;
+  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
+    const RecordedFrame& f = rec.frames[i];
+    EXPECT_EQ(f.mask_shows_place, f.part != "grasp") << i;
+    if (f.servo_target) targets.push_back(i);
+  }
+  // Start, above the block, before the close, above the hole, before the release.
+  ASSERT_EQ(targets.size(), 5u);
+  EXPECT_EQ(targets[0], 0u);
+  EXPECT_EQ(rec.frames[targets[1]].phase, ExpertPhase::kPreGrasp);
+  EXPECT_FALSE(rec.frames[targets[2]].gripper_close_command);
+  EXPECT_TRUE(rec.frames[targets[2] + 1].gripper_close_command);
+  EXPECT_EQ(rec.frames[targets[3]].phase, ExpertPhase::kOverHole);
+  EXPECT_TRUE(rec.frames[targets[4]].gripper_close_command);
+  EXPECT_FALSE(rec.frames[targets[4] + 1].gripper_close_command);
+  for (std::size_t k : targets) EXPECT_GT(cv::countNonZero(rec.frames[k].foreground_mask), 0) << "frame " << k;
+  // Above the hole the mask is the lid: it lies where the box is, not where the held block is.
+  const cv::Mat& lid = rec.frames[targets[3]].foreground_mask;
+  const cv::Mat& grasp = rec.frames[targets[2]].foreground_mask;
+  EXPECT_EQ(cv::countNonZero(lid & grasp), 0) << "the held block (seen as at the grasp) is not in the lid's mask";
+}
+
 TEST(Recorder, RecordedDemonstrationLoadsBackIdentical) {
   const servo::Demonstration demo = cli::sim_util::toDemonstration(smallRecording(), "tri_3");
   const fs::path dir = freshDir("tri_3");

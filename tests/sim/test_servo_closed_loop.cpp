@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <vector>
 
 #include "recording_to_demo.hpp"
+#include "part_replay_check.hpp"
 #include "servo_check.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "sim_test_util.hpp"
@@ -18,11 +20,24 @@ using namespace servotree;
 
 namespace {
 
-servo::Demonstration recordDemo(const std::string& block) {
+struct RecordedDemo {
+  servo::Demonstration demo;
+  std::vector<Eigen::Isometry3d> block_poses;  // the simulator's truth per frame, for judging
+};
+
+// Recorded once per block for the whole suite (a recording takes seconds).
+const RecordedDemo& recorded(const std::string& block) {
+  static std::map<std::string, RecordedDemo> demos;
+  auto it = demos.find(block);
+  if (it != demos.end()) return it->second;
   const sim::Recording rec = sim::recordExpertEpisode(sim::test::shippedScene("shape_sorting"), 0, block);
   EXPECT_TRUE(rec.result.success) << rec.result.failure;
-  return cli::sim_util::toDemonstration(rec, block + "_0");
+  RecordedDemo r{cli::sim_util::toDemonstration(rec, block + "_0"), {}};
+  for (const sim::RecordedFrame& f : rec.frames) r.block_poses.push_back(f.T_base_block);
+  return demos.emplace(block, std::move(r)).first->second;
 }
+
+const servo::Demonstration& recordDemo(const std::string& block) { return recorded(block).demo; }
 
 class SimClosedLoop : public ::testing::TestWithParam<std::string> {};
 
@@ -30,7 +45,7 @@ class SimClosedLoop : public ::testing::TestWithParam<std::string> {};
 
 // The scene's home pose sees every block, so a demonstration's first frame can be servoed to.
 TEST_P(SimClosedLoop, FirstKeyframeIsFrameZeroAndSeesTheBlock) {
-  const servo::Demonstration demo = recordDemo(GetParam());
+  const servo::Demonstration& demo = recordDemo(GetParam());
   auto flow = servo::makeOpticalFlow("dis");
   EXPECT_EQ(cli::sim_util::firstServoedKeyframe(demo, *flow), 0u);
   EXPECT_GT(cv::countNonZero(demo.frames[0].mask), 200);
@@ -39,7 +54,7 @@ TEST_P(SimClosedLoop, FirstKeyframeIsFrameZeroAndSeesTheBlock) {
 TEST_P(SimClosedLoop, SeededDisplacementsFromTheFirstKeyframeConvergeWithin2mmAnd1Degree) {
   const std::string block = GetParam();
   const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
-  const servo::Demonstration demo = recordDemo(block);
+  const servo::Demonstration& demo = recordDemo(block);
   auto flow = servo::makeOpticalFlow("dis");
   const int trials = 5;
   int ok = 0;
@@ -56,6 +71,54 @@ TEST_P(SimClosedLoop, SeededDisplacementsFromTheFirstKeyframeConvergeWithin2mmAn
               << r.steps << " steps, " << r.error_mm << " mm, " << r.yaw_error_deg << " deg " << r.reason << "\n";
   }
   EXPECT_GE(ok, trials - 1);
+}
+
+// The hard case: another scene, the block shifted by up to 2 cm and turned by up to 20 degrees
+// from where the demo saw it; the whole grasp and insert parts are replayed through the task
+// layer's tracker and driver, and the simulator judges the block.
+TEST_P(SimClosedLoop, MovedBlockInAnotherSceneIsGraspedAndInsertedAndTightKeyframesConvergeForReal) {
+  const std::string block = GetParam();
+  const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
+  const servo::Demonstration& demo = recordDemo(block);
+  auto flow = servo::makeOpticalFlow("dis");
+  cli::sim_util::LiveSceneSpec live;
+  live.seed_offset = 500;
+  live.max_shift_m = 0.02;
+  live.max_turn_rad = 20 * M_PI / 180;
+  cli::sim_util::PartReplayParams params;
+  params.demo_block_poses = recorded(block).block_poses;
+  for (int t = 0; t < 2; ++t) {
+    const cli::sim_util::PartReplayResult r =
+        cli::sim_util::runPartReplayTrial(scene, demo, {"grasp", "insert"}, block, *flow, params, live, 7, t);
+    EXPECT_EQ(r.verdict, "inserted") << block << " trial " << t << ": " << r.failed_part << " " << r.reason;
+    EXPECT_GT(std::hypot(r.block_move.dx_m, r.block_move.dy_m) + std::abs(r.block_move.dyaw_rad), 0.002);
+    int tight = 0;
+    for (const cli::sim_util::KeyframeError& e : r.keyframes) {
+      if (!e.tight()) continue;
+      ++tight;
+      EXPECT_DOUBLE_EQ(e.threshold_used, e.threshold) << "a tight keyframe is never relaxed";
+      EXPECT_TRUE(cli::sim_util::withinTolerance(e))
+          << block << " trial " << t << " frame " << e.frame << ": converged " << e.error_mm << " mm, "
+          << e.yaw_error_deg << " deg off";
+    }
+    EXPECT_EQ(tight, 2) << "before the close and before the release";
+  }
+}
+
+// A drop during the carry shows in the measured gripper width and ends the replay as "dropped".
+TEST(SimPartReplay, CarryDropIsDetectedFromTheGripperWidth) {
+  const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
+  const servo::Demonstration& demo = recordDemo("square");
+  auto flow = servo::makeOpticalFlow("dis");
+  cli::sim_util::PartReplayParams params;
+  params.fault = sim::parseFaultSpec("drop:p=1,seed=3");
+  const cli::sim_util::PartReplayResult r =
+      cli::sim_util::runPartReplayTrial(scene, demo, {"grasp", "insert"}, "square", *flow, params, {}, 0, 0);
+  EXPECT_TRUE(r.grasped);
+  EXPECT_TRUE(r.dropped);
+  EXPECT_EQ(r.verdict, "dropped");
+  EXPECT_EQ(r.failed_part, "insert");
+  EXPECT_NE(r.reason.find("gripper width"), std::string::npos) << r.reason;
 }
 
 INSTANTIATE_TEST_SUITE_P(Blocks, SimClosedLoop, ::testing::Values("square", "circle", "triangle"));

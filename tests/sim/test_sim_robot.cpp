@@ -159,6 +159,46 @@ TEST(SimRobot, FaultHookDropsTheCarriedBlock) {
   EXPECT_FALSE(r.success);
 }
 
+TEST(SimRobot, CarryFaultDropsTheBlockAfterLiftOffAndShowsInTheGripperWidth) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  for (std::uint64_t seed : {3u, 4u, 5u}) {
+    World world(scene, seed);
+    world.setFault(parseFaultSpec("drop:p=1,seed=" + std::to_string(seed)));
+    SimRobot robot(world, noRender());
+    Expert expert(robot, "square");
+    const int block = expert.block();
+    const double rest_z = world.blockPose(block).translation().z();
+    double block_z_at_drop = NAN, width_after = NAN;
+    bool was_held = false;
+    while (!expert.finished()) {
+      expert.step();
+      const bool held = world.gripperClosedCommand() && world.gripperWidth() > 0.004 && world.gripperWidth() < 0.07;
+      if (held) was_held = true;
+      if (was_held && std::isnan(block_z_at_drop) && world.faultsFired() == 1) {
+        block_z_at_drop = world.blockPose(block).translation().z();
+        robot.advance();
+        robot.advance();
+        width_after = world.gripperWidth();
+      }
+    }
+    EXPECT_EQ(world.faultsFired(), 1) << "seed " << seed;
+    EXPECT_GT(block_z_at_drop, rest_z + 0.005) << "seed " << seed << ": dropped before lift-off";
+    EXPECT_GT(width_after, 0.05) << "seed " << seed << ": the fingers opened, the width shows it";
+    EXPECT_FALSE(judgeBlock(world, block).success) << "seed " << seed;
+  }
+}
+
+TEST(SimRobot, FaultTextIsParsedOrRefusedWithTheReason) {
+  const FaultSpec f = parseFaultSpec("drop:p=0.25,seed=9,min_s=0.2,max_s=1");
+  EXPECT_DOUBLE_EQ(f.probability, 0.25);
+  EXPECT_EQ(f.seed, 9u);
+  EXPECT_EQ(f.window, FaultWindow::kCarry);
+  EXPECT_DOUBLE_EQ(f.max_delay_s, 1.0);
+  EXPECT_EQ(parseFaultSpec("drop:p=1,at=grasp").window, FaultWindow::kAfterGrasp);
+  for (const char* bad : {"slip:p=1", "drop:p=2", "drop:seed=1", "drop:p=x", "drop:p=1,when=now", "drop:p=1,min_s=2,max_s=1"})
+    EXPECT_THROW(parseFaultSpec(bad), std::invalid_argument) << bad;
+}
+
 TEST(Expert, InsertsEachBlockThroughItsOwnHole) {
   const SceneSpec scene = test::shippedScene("shape_sorting");
   for (const char* name : {"square", "circle", "triangle"}) {

@@ -17,7 +17,9 @@
 namespace servotree::servo {
 
 // The demo format version this library writes; it reads versions 1..kDemoFormatVersion.
-inline constexpr int kDemoFormatVersion = 1;
+// Version 2 added each frame's mask anchor and servo-target flag (docs/demo-format.md says how
+// version 1 demos are read).
+inline constexpr int kDemoFormatVersion = 2;
 // Depth unit written by saveDemonstration: 16-bit PNG value 1 = 0.1 mm (range 0..6.5535 m).
 inline constexpr double kDefaultDepthUnit_m = 1e-4;
 
@@ -32,12 +34,23 @@ class DemoFormatError : public std::runtime_error {
 enum class GripperCommand { Open, Close };
 const char* toString(GripperCommand command);  // "open" / "close"
 
+// What a frame's foreground mask shows: the object to pick (grasping), or the place it goes
+// (the box lid around the target hole while inserting: FlowControl's "servo anchor"). A mask
+// must show something fixed in the world, never the object held in the fingers.
+enum class MaskAnchor { Object, Place };
+const char* toString(MaskAnchor anchor);  // "object" / "place"
+
 struct DemoFrame {
   Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();  // TCP pose in the robot base
   GripperCommand gripper_command = GripperCommand::Open;         // command given at this frame
   double gripper_width_m = 0.0;                                  // measured finger opening
   bool keyframe = false;      // servo target (see keyframes.hpp); false if never extracted
   std::string part;           // sub-skill this frame belongs to: "grasp", "insert", ...
+  MaskAnchor mask_anchor = MaskAnchor::Object;  // what `mask` shows
+  // Servoed to when the part is replayed (a keyframe where precision matters: above the object,
+  // just before a grasp or a release). Set by the recorder; when no frame of a part has it, the
+  // part's first frame and the frames before gripper changes are servoed (keyframes.hpp).
+  bool servo_target = false;
   cv::Mat rgb;                // CV_8UC3, channels in R, G, B order (not OpenCV's BGR)
   cv::Mat depth_m;            // CV_32FC1, metres along the optical axis, 0 = no reading
   cv::Mat mask;               // CV_8UC1, 255 = foreground object of this frame, 0 = other

@@ -16,6 +16,10 @@ struct Observation {
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();  // TCP pose in the robot base
   Eigen::Isometry3d T_tcp_cam = Eigen::Isometry3d::Identity();   // camera pose in the TCP frame
+  double gripper_width_m = 0.0;  // measured distance between the finger pads
+  // False while the last commanded motion is still being executed (the robot's motion report
+  // says so): a servo step on such a view would chase a pose the arm is only passing through.
+  bool arm_at_rest = true;
 
   RgbdView view() const { return {rgb, depth_m, intrinsics}; }
 };

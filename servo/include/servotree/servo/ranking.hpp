@@ -1,6 +1,6 @@
-// Demo selection: scores every demonstration's first frame against the live view with one of
-// the paper's distances and picks the lowest, keeping per-candidate diagnostics (flow, fit,
-// inliers, reprojection image) for reports.
+// Demo selection: scores the candidate demonstrations (all, or those a CandidateFilter keeps)
+// against the live view with one of the paper's distances and picks the lowest, keeping
+// per-candidate diagnostics (flow, fit, inliers, reprojection image) for reports.
 #pragma once
 
 #include <cstdint>
@@ -31,12 +31,41 @@ inline constexpr const char* kLearnedInputNames[3] = {"point_quality_m", "colour
 Eigen::Vector3d learnedInputs(const DistanceValue& point_quality, const DistanceValue& colour_quality,
                               const DistanceValue& reprojection, double outlier_m = 0.005);
 
+// Throws std::invalid_argument unless the network's input names (from its weight file, see
+// Mlp::inputNames) are exactly kLearnedInputNames in that order: a network trained on the same
+// numbers in another order would load fine and silently rank nonsense. The message lists both.
+void checkLearnedNetwork(const Mlp& mlp);
+
+// Which demos are candidates. Every non-empty field restricts; a demo must pass all of them.
+struct CandidateFilter {
+  std::vector<std::string> objects;  // Demonstration::target_object is one of these
+  std::vector<std::string> names;    // Demonstration::name is one of these
+  // The demo has a frame of this part (DemoFrame::part, e.g. "grasp", "insert"), and the part's
+  // first frame is what is compared against the live view. Empty: every demo, its frame 0.
+  std::string part;
+
+  bool empty() const { return objects.empty() && names.empty() && part.empty(); }
+};
+
+// The demo-set indices the filter keeps, in set order. Throws std::invalid_argument when a
+// filter value matches no demo of the set (an unknown object, name or part) or the combination
+// keeps none (or the set is empty); the message lists what was asked and what the set holds
+// (its objects and parts, and its demo names when names were asked for).
+std::vector<std::size_t> filterCandidates(const DemoSet& demos, const CandidateFilter& filter);
+
 struct SelectionParams {
   DistanceKind distance = DistanceKind::Reprojection;
+  CandidateFilter filter;             // which demos are ranked, and which frame of them
   MatchParams match;                  // flow consistency, correspondences, RANSAC (as servoing)
   double outlier_m = 0.005;           // D_PQ / D_CQ outlier distance
-  std::uint64_t random_seed = 0;      // the random distance's draw
-  const Mlp* mlp = nullptr;           // the learned distance's network (3 inputs, see above)
+  // The random distance: each candidate's score is a hash of (random_seed, random_draw, its index
+  // in the demo set), uniform in [0, 1), so the pick is uniform over the candidates and the same
+  // (seed, draw) always picks the same demo. A caller that selects repeatedly must advance the
+  // draw, or it picks the same demo every time: a tree node passes its tree's seed and the number
+  // of selections made so far in the episode.
+  std::uint64_t random_seed = 0;
+  std::uint64_t random_draw = 0;
+  const Mlp* mlp = nullptr;           // the learned distance's network (see checkLearnedNetwork)
   bool keep_diagnostics = true;       // keep flow, match and reprojection image per candidate
 
   SelectionParams() { match.ransac.dof = FitDof::XyzYaw; }
@@ -44,6 +73,7 @@ struct SelectionParams {
 
 struct CandidateScore {
   std::size_t index = 0;      // in the demo set
+  std::size_t frame = 0;      // the demo frame compared: 0, or the first frame of the filter's part
   std::string name;
   double score = 0.0;         // the chosen distance; +inf when it cannot be computed
   std::string note;           // why the score is infinite
@@ -55,14 +85,21 @@ struct CandidateScore {
 };
 
 struct Ranking {
-  std::vector<CandidateScore> candidates;  // in demo-set order
-  std::optional<std::size_t> best;         // index of the lowest finite score; none if all infinite
-  // Candidate indices by ascending score (infinite last, ties by set order).
+  // Only the demos params.filter keeps (never empty), in demo-set order; CandidateScore::index
+  // maps a candidate back to the set.
+  std::vector<CandidateScore> candidates;
+  // Position in `candidates` (not the demo-set index) of the lowest finite score, ties to the
+  // first; none if all are infinite.
+  std::optional<std::size_t> best;
+  // Positions in `candidates` by ascending score (infinite last, ties by set order).
   std::vector<std::size_t> order() const;
 };
 
-// Scores every demo of `demos` (its first frame) against `live`. Throws std::invalid_argument for
-// the learned distance without a 3-input network, or when the live view does not fit a demo.
+// Scores the candidates of `demos` (filterCandidates(demos, params.filter)) against `live`.
+// Throws std::invalid_argument for a filter that keeps nothing or names something the set lacks,
+// for the learned distance without a network or with one whose inputs differ from
+// kLearnedInputNames, or when the live view does not fit a demo; DemoFormatError when a part's
+// frame read from the folder on demand is malformed. Not thread-safe for one DemoSet (see DemoSet::target).
 Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, OpticalFlow& flow,
                            const SelectionParams& params = {});
 

@@ -1,8 +1,12 @@
 // Replaying one part of a demonstration ("grasp", "insert", ...) FlowControl-style: servo to the
-// servoed keyframes, replay the recorded relative TCP motion between keyframes, and replay the
-// gripper commands. One step per control tick; the caller executes the returned action.
+// part's servo targets, replay the recorded TCP motion between them, and replay the gripper
+// commands, waiting for the fingers to settle. One step per control tick; the caller executes the
+// returned action (a task node, a check). Made to be driven by a ticking node: it never assumes a
+// goal was reached, it reads the observed pose; it can be reset and halted; it loads the images of
+// a servo target only when it gets there.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "servotree/servo/demo.hpp"
+#include "servotree/servo/demo_keyframe.hpp"
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/keyframes.hpp"
 #include "servotree/servo/observation.hpp"
@@ -21,24 +26,37 @@ namespace servotree::servo {
 struct SequenceParams {
   ServoParams servo;
   ThresholdParams thresholds;
+  // Threshold relaxation (ServoParams::relax_*) applies only to keyframes looser than this; a
+  // keyframe at a grasp or a release keeps its own tolerance or fails.
+  double no_relaxation_at_or_below = 0.15;
   double replay_tolerance_m = 0.001;      // a replayed waypoint is reached within this
   double replay_tolerance_rad = 0.0087;   // and this (0.5 degree)
-  double max_replay_step_m = 0.03;        // largest TCP translation per replay command
-  double max_replay_step_rad = 0.26;      // largest TCP rotation per replay command (15 degrees)
-  int replay_step_limit = 100;            // commands per waypoint before giving up
+  int replay_command_limit = 5;           // commands per waypoint before giving up
+  int wait_for_rest_limit = 200;          // ticks an item waits for the arm to come to rest
+  // The fingers have settled when the measured width changed less than this over
+  // gripper_settle_ticks observations; the gripper gives up after gripper_timeout_ticks.
+  double gripper_settled_m = 0.0002;
+  int gripper_settle_ticks = 3;
+  int gripper_timeout_ticks = 60;
 };
 
 struct PlanItem {
-  enum class Kind { Servo, Replay, Gripper } kind;
-  std::size_t frame = 0;                      // demo frame servoed to / replayed to / after which
+  enum class Kind {
+    Anchor,   // the part starts where the robot is, without servoing (it continues the last part)
+    Servo,    // servo to this frame
+    Replay,   // move to this frame's pose (relative to the last converged servo, see below)
+    Gripper,  // give `command` and wait for the fingers to settle
+  } kind;
+  std::size_t frame = 0;                          // demo frame of the item
   GripperCommand command = GripperCommand::Open;  // Gripper: the command to give
-  double threshold = 0.0;                     // Servo: loss threshold
+  double threshold = 0.0;                         // Servo: loss threshold
 };
+const char* toString(PlanItem::Kind kind);
 
 enum class TrackerActionKind {
   MoveTcp,     // move the TCP to T_base_tcp_goal
   SetGripper,  // give `gripper` command
-  Wait,        // no command this tick (a servo step had no usable fit); observe again
+  Wait,        // no new command this tick (arm still moving, fingers settling, no usable fit)
   Done,        // the part is replayed
   Failed,      // gave up; `reason` says why
 };
@@ -54,39 +72,78 @@ struct TrackerAction {
   std::optional<ServoStep> servo;  // the servo step behind a servo item's action
 };
 
+// A servo item that converged: the step that converged (fit, loss, threshold in force) and the
+// keyframe's own threshold, kept for reports and for judging how close it really got.
+struct ConvergedServo {
+  std::size_t item = 0;
+  std::size_t frame = 0;
+  double base_threshold = 0.0;  // the keyframe's own threshold
+  ServoStep step;               // step.threshold: the threshold in force (relaxed or not)
+  Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();  // observed TCP pose then
+};
+
+// Gives the images of one demo frame as a servo target; lets a tracker read frames from disk
+// when it reaches them instead of holding the whole demo in memory.
+using KeyframeSource = std::function<DemoKeyframe(std::size_t frame)>;
+
 class SequenceTracker {
  public:
-  // Plans the replay of `part` of `demo`. Keyframes come from the demo's flags, or from
-  // extractKeyframes when none is flagged; the part's first and last frames are always included.
-  // Servoed frames need their images loaded. Throws std::invalid_argument (unknown part, missing
-  // images). `demo` and `flow` must outlive the tracker.
+  // Plans the replay of `part` of `demo`. Servoed frames are the part's frames flagged
+  // servo_target; when none is, the part's first frame and every frame before a gripper change.
+  // A part whose first frame is not servoed starts where the robot is (Anchor): it continues the
+  // part before it. Until a servo item of the part converges, replayed waypoints are the demo's
+  // recorded poses in the base frame (the place the part goes to was seen there); after one,
+  // they are `anchor * (T_demo[anchor]^-1 * T_demo[frame])` with the anchor the live pose
+  // equivalent to the converged frame. `keyframes` gives a servoed frame's images when it is
+  // reached; without it they are taken from `demo`, which must then hold them.
+  // Throws std::invalid_argument for an unknown part, or a servoed frame whose mask shows the
+  // object held in the fingers (a format 1 demo's insert part). `demo` and `flow` must outlive
+  // the tracker.
   SequenceTracker(const Demonstration& demo, const std::string& part, OpticalFlow& flow,
-                  SequenceParams params = {});
+                  SequenceParams params = {}, KeyframeSource keyframes = {});
 
+  // One control tick on the latest observation; see TrackerActionKind. A servo item computes
+  // a step only on an observation taken at rest (live.arm_at_rest), so a goal still being
+  // executed is never mistaken for the pose it leads to.
   TrackerAction step(const Observation& live);
+
+  // Starts the part again from its first item (what a re-ticked node does).
+  void reset();
+  // Stops where it is: the next step() reports Failed("halted") until reset().
+  void halt();
 
   const std::vector<PlanItem>& plan() const { return plan_; }
   std::size_t currentItem() const { return current_; }
   bool finished() const { return current_ >= plan_.size() || failed_; }
+  const std::string& failure() const { return failure_; }
+  // Every servo item that converged so far, in order.
+  const std::vector<ConvergedServo>& converged() const { return converged_; }
+  const Demonstration& demo() const { return *demo_; }
 
  private:
   TrackerAction stepItem(const Observation& live);
+  TrackerAction stepServo(const PlanItem& item, const Observation& live, TrackerAction a);
+  TrackerAction stepGripper(const PlanItem& item, const Observation& live, TrackerAction a);
+  Eigen::Isometry3d replayGoal(std::size_t frame) const;
   void advance();
+  TrackerAction fail(TrackerAction a, const std::string& reason);
 
   const Demonstration* demo_;
   OpticalFlow* flow_;
   SequenceParams params_;
+  KeyframeSource keyframes_;
   std::vector<PlanItem> plan_;
   std::size_t current_ = 0;
   bool failed_ = false;
   std::string failure_;
   std::unique_ptr<KeyframeServo> servo_;  // of the current Servo item
-  int replay_steps_ = 0;
+  int item_ticks_ = 0;                    // ticks spent on the current item
+  int commands_ = 0;                      // Replay: commands given for the current waypoint
   bool gripper_sent_ = false;
-  // The live TCP pose equivalent to demo frame anchor_frame_, set when a servo item converges;
-  // replayed goals are anchor * (T_demo[anchor]^-1 * T_demo[frame]).
+  std::vector<double> gripper_widths_;    // widths observed since the gripper command
   std::optional<Eigen::Isometry3d> anchor_T_base_tcp_;
   std::size_t anchor_frame_ = 0;
+  std::vector<ConvergedServo> converged_;
 };
 
 }  // namespace servotree::servo

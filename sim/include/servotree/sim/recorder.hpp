@@ -1,6 +1,7 @@
 // Records a scripted-expert episode frame by frame: per control period the wrist observation,
-// the foreground mask of the target block, the gripper command and width, the expert phase and
-// the part ("grasp", "insert", "retreat"). `servotree record` turns this into a demonstration
+// the servo anchor's mask (the block to pick while grasping, the box lid around its hole while
+// inserting and retreating), the gripper command and width, the expert phase, the part
+// ("grasp", "insert", "retreat") and whether the frame is a servo target. `servotree record` turns this into a demonstration
 // (servo's on-disk format); sim itself writes no demo files.
 #pragma once
 
@@ -16,7 +17,17 @@ namespace servotree::sim {
 
 struct RecordedFrame {
   robot::Observation observation;  ///< rgb, depth_m, T_base_tcp, gripper width, stamp
-  cv::Mat foreground_mask;         ///< CV_8UC1, 255 where the target block is seen
+  /// CV_8UC1, 255 on the servo anchor: the target block in the grasp part; in the insert and
+  /// retreat parts the box's lid within place_mask_radius_m of the target hole (the held block,
+  /// which moves with the camera, is never in it).
+  cv::Mat foreground_mask;
+  bool mask_shows_place = false;   ///< the mask is the box lid, not the block
+  /// A frame a replay servoes to: the first frame, the hover above the block (end of pre-grasp),
+  /// the frame before the gripper closes, the hover above the hole (end of over-hole) and the
+  /// frame before the gripper opens.
+  bool servo_target = false;
+  /// Ground truth, for checks only (never part of a demonstration): the target block's pose.
+  Eigen::Isometry3d T_base_block = Eigen::Isometry3d::Identity();
   bool gripper_close_command = false;
   ExpertPhase phase = ExpertPhase::kApproach;
   std::string part;                ///< "grasp" (up to the grasp), "insert" (lift .. release), "retreat"
@@ -28,6 +39,7 @@ struct RecordOptions {
   RenderOptions render_options;
   DepthNoiseSpec depth_noise;
   ExpertOptions expert;
+  double place_mask_radius_m = 0.07;  ///< lid around the hole centre in the insert part's mask
   /// Called after every frame with the robot (e.g. to render the scene camera for a video).
   std::function<void(SimRobot&, const RecordedFrame&)> on_frame;
 };

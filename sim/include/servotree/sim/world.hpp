@@ -24,15 +24,30 @@ struct BlockStatus {
   bool resting_on_table = false;
 };
 
-/// Random gripper opening while a block is carried (the recovery experiment): each time the
-/// gripper closes on something, with `probability` it opens again after a delay drawn
-/// uniformly from [min_delay_s, max_delay_s].
+/// When a forced drop may happen (the recovery experiment).
+enum class FaultWindow {
+  kAfterGrasp,  ///< the delay counts from the moment the fingers hold something
+  kCarry,       ///< the delay counts from lift-off: the held block raised lift_off_m above its grasp
+};
+
+/// Random gripper opening while a block is held (the recovery experiment): each time the
+/// gripper holds something, with `probability` it opens again, despite the close command, after
+/// a delay drawn uniformly from [min_delay_s, max_delay_s] counted from the start of `window`.
+/// With kCarry that is a seeded moment of the carry, between lift and release; a release that
+/// comes first cancels it. A drop shows in the measured gripper width, as on a real gripper.
 struct FaultSpec {
   double probability = 0.0;
   std::uint64_t seed = 0;
   double min_delay_s = 0.3;
   double max_delay_s = 1.5;
+  FaultWindow window = FaultWindow::kAfterGrasp;
+  double lift_off_m = 0.01;
 };
+
+/// Parses "drop:p=0.25[,seed=N][,at=carry|grasp][,min_s=S][,max_s=S]" (the command line's
+/// --fault): a kCarry window from 0.1 to 1.5 s unless given. Throws std::invalid_argument naming
+/// the part that is wrong.
+FaultSpec parseFaultSpec(const std::string& text);
 
 struct GripperSpec {
   double max_width_m = 0.08;

@@ -1,11 +1,11 @@
-// The robot's camera model and observations in the servo library's terms (the two libraries
-// do not know each other; the command meets both).
+// The robot's camera model and observations in the servo library's terms: robot/ and servo/ do
+// not know each other, the task layer joins them.
 #pragma once
 
 #include "servotree/robot/observation.hpp"
 #include "servotree/servo/observation.hpp"
 
-namespace servotree::cli::sim_util {
+namespace servotree::nodes {
 
 inline servo::CameraIntrinsics toServoIntrinsics(const robot::CameraIntrinsics& k) {
   servo::CameraIntrinsics s;
@@ -18,14 +18,17 @@ inline servo::CameraIntrinsics toServoIntrinsics(const robot::CameraIntrinsics& 
   return s;
 }
 
-inline servo::Observation toServoObservation(const robot::Observation& o) {
+/// `arm_at_rest`: the robot's last motion report was not kMoving (see servo::Observation).
+inline servo::Observation toServoObservation(const robot::Observation& o, bool arm_at_rest = true) {
   servo::Observation s;
   s.rgb = o.rgb;
   s.depth_m = o.depth_m;
   s.intrinsics = toServoIntrinsics(o.intrinsics);
   s.T_base_tcp = o.T_base_tcp;
   s.T_tcp_cam = o.T_tcp_cam;
+  s.gripper_width_m = o.gripper_width_m;
+  s.arm_at_rest = arm_at_rest;
   return s;
 }
 
-}  // namespace servotree::cli::sim_util
+}  // namespace servotree::nodes

@@ -1,0 +1,61 @@
+// What every task node shares (DESIGN.md §3.6): the robot, the demonstration pool, the optical
+// flow, the servo and selection parameters, the episode's seed and a place to report steps.
+// Handed to the nodes when they are registered (registerTaskNodes); a plugin's nodes get the same
+// object through SERVOTREE_REGISTER_TASK_NODES (task_plugin.hpp). No global state: two trees
+// with two contexts drive two robots.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "servotree/robot/robot.hpp"
+#include "servotree/servo/demo_set.hpp"
+#include "servotree/servo/flow.hpp"
+#include "servotree/servo/ranking.hpp"
+#include "servotree/servo/sequence_tracker.hpp"
+
+namespace servotree::nodes {
+
+/// One line of progress from a task node ("SelectDemo: square_3 (reprojection 21.4)").
+struct StepEvent {
+  std::string node;     ///< the node's name in the tree
+  std::string kind;     ///< "select", "servo", "grasp", "insert", "recover", ...
+  std::string message;  ///< for a person
+  std::string json;     ///< the same as one JSON object (per-candidate scores, errors), for traces
+};
+
+struct TaskContext {
+  /// The robot every node moves; must outlive the tree. Not thread-safe: one tree drives it.
+  robot::Robot* robot = nullptr;
+  /// The demonstrations to select from and replay.
+  servo::DemoSet pool;
+  /// Optical flow for servoing and selection.
+  std::unique_ptr<servo::OpticalFlow> flow;
+  servo::SequenceParams sequence;
+  servo::SelectionParams selection;
+  /// Seed of the episode: the random distance's draws and any other random choice of a node.
+  std::uint64_t seed = 0;
+  /// Selections made so far this episode (the random distance's draw index).
+  std::uint64_t selections = 0;
+  /// A closed gripper whose measured width lies in (held_min_m, held_max_m) holds something.
+  double held_min_m = 0.004;
+  double held_max_m = 0.075;
+  /// Control ticks a node may spend on one job before it fails with a timeout.
+  int max_ticks_per_node = 1500;
+  /// Where nodes report their steps; may be empty.
+  std::function<void(const StepEvent&)> report;
+
+  /// The robot, or a clear error when none was given.
+  robot::Robot& arm() const;
+  /// True when the measured width says the fingers hold something.
+  bool holding(double gripper_width_m) const { return gripper_width_m > held_min_m && gripper_width_m < held_max_m; }
+  void emit(const StepEvent& event) const {
+    if (report) report(event);
+  }
+};
+
+using TaskContextPtr = std::shared_ptr<TaskContext>;
+
+}  // namespace servotree::nodes
