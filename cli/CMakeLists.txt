@@ -1,7 +1,7 @@
 # The `servotree` command. Each subcommand is one cmd_*.cpp file; the ones that need the
 # servo library or the simulation live in servo/ and sim/ subfolders, built when those parts are.
 file(GLOB core_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(servotree main.cpp command.cpp args.cpp tree_loading.cpp ${core_commands})
+add_executable(servotree main.cpp command.cpp args.cpp tree_loading.cpp sim_host.cpp ${core_commands})
 target_link_libraries(servotree PRIVATE servotree::engine servotree::nodes)
 foreach(part robot servo sim)
   if(TARGET servotree_${part})
@@ -10,9 +10,9 @@ foreach(part robot servo sim)
     target_sources(servotree PRIVATE ${part_commands})
   endif()
 endforeach()
-# record's pools: a helper of cmd_record.cpp, not a command of its own.
+# Helpers of the commands, not commands of their own: record's pools, run's simulated episode.
 if(TARGET servotree_sim)
-  target_sources(servotree PRIVATE sim/record_pool.cpp)
+  target_sources(servotree PRIVATE sim/record_pool.cpp sim/sim_episode.cpp)
 endif()
 target_include_directories(servotree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS servotree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

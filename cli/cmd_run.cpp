@@ -7,6 +7,7 @@
 #include "servotree/bt/loggers/console_logger.hpp"
 #include "servotree/bt/loggers/statistics_observer.hpp"
 #include "servotree/bt/loggers/trace_file_logger.hpp"
+#include "sim_host.hpp"
 #include "tree_loading.hpp"
 
 namespace servotree::cli {
@@ -35,8 +36,12 @@ int runTree(const std::vector<std::string>& args) {
   std::string file, tree_id, trace_file, period_text = "10", max_ticks_text = "0";
   std::vector<std::string> plugins, settings;
   bool print_blackboard = false, log = false, stats = false;
+  SimRunOptions sim;
+  std::string seed_text;
   ArgParser parser("servotree run TREE.xml [options]",
                    "Runs a behaviour tree until it is no longer RUNNING and prints its final status.\n"
+                   "With --sim the task nodes drive the simulated Panda: one line per step, then the\n"
+                   "simulator's verdict per block.\n"
                    "Exit status: 0 SUCCESS, 1 FAILURE (or --max-ticks reached), 2 invalid input.");
   parser.positional("TREE.xml", &file, "the tree file (BehaviorTree.CPP v4 XML)");
   parser.option("--tree", &tree_id, "ID", "the <BehaviorTree> to run (default: main_tree_to_execute)");
@@ -46,6 +51,14 @@ int runTree(const std::vector<std::string>& args) {
   parser.option("--trace", &trace_file, "FILE.jsonl", "write every status change as JSON lines");
   parser.option("--tick-period", &period_text, "MS", "longest wait between ticks (default 10; a wake-up ends it)");
   parser.option("--max-ticks", &max_ticks_text, "N", "stop (halting the tree) after N ticks (default: no limit)");
+  parser.option("--sim", &sim.scene, "SCENE", "drive the simulated robot in this scene (e.g. shape_sorting)");
+  parser.option("--seed", &seed_text, "N", "with --sim: the scene's seed and every random choice (default 0)");
+  parser.option("--demos", &sim.demos, "POOL", "with --sim: the demonstration pool (default: record one once into the cache)");
+  parser.option("--fault", &sim.fault, "drop:p=P,...", "with --sim: open the fingers during a carry, seeded");
+  parser.option("--video", &sim.video, "FILE.mp4", "with --sim: scene and wrist camera side by side");
+  parser.option("--result", &sim.result, "FILE.json", "with --sim: write the verdict per block and the tree's status");
+  parser.option("--flow", &sim.flow, "SPEC", "with --sim: the optical flow (default dis)");
+  parser.flag("--quiet", &sim.quiet, "with --sim: no line per step");
   parser.flag("--log", &log, "print every status change to stderr");
   parser.flag("--stats", &stats, "print per-node statistics to stderr at the end");
   if (auto exit_code = parser.parseOrExit(args, "servotree run")) return *exit_code;
@@ -59,12 +72,36 @@ int runTree(const std::vector<std::string>& args) {
     return kInvalidInput;
   }
 
+  const bool simulated = !sim.scene.empty();
+  if (!simulated && (!seed_text.empty() || !sim.demos.empty() || !sim.fault.empty() || !sim.video.empty() ||
+                     !sim.result.empty())) {
+    std::cerr << "servotree run: --seed, --demos, --fault, --video and --result need --sim SCENE\n";
+    return kInvalidInput;
+  }
+  if (!seed_text.empty()) {
+    long seed = 0;
+    if (!parseLong(seed_text, seed) || seed < 0) {
+      std::cerr << "servotree run: --seed must be a whole number >= 0, got '" << seed_text << "'\n";
+      return kInvalidInput;
+    }
+    sim.seed = static_cast<std::uint64_t>(seed);
+  }
+
+  std::unique_ptr<SimEpisode> episode;
   std::unique_ptr<bt::BehaviorTreeFactory> factory;
   bt::Tree tree;
   auto blackboard = bt::Blackboard::create();
   try {
-    factory = makeFactory(plugins);
+    if (simulated) {
+      // A broken tree is reported before any pool is recorded or any world built.
+      auto checking = makeFactory(plugins);
+      checking->createTree(loadTreeFile(*checking, file, tree_id));
+      episode = makeSimEpisode(sim);
+    }
+    factory = makeFactory(plugins, episode ? episode->context() : nullptr);
     const std::string id = loadTreeFile(*factory, file, tree_id);
+    // The shipped task trees read their selection distance from here; --set overrides it.
+    if (episode) blackboard->setAny("distance", bt::Any(std::string("reprojection")), bt::TypeInfo());
     for (const auto& setting : settings) {
       std::string error;
       if (!applySetting(*blackboard, setting, error)) {
@@ -86,7 +123,17 @@ int runTree(const std::vector<std::string>& args) {
     if (!trace_file.empty()) trace = std::make_unique<bt::TraceFileLogger>(tree, trace_file);
     if (log) console = std::make_unique<bt::ConsoleLogger>(tree, std::cerr);
     if (stats) statistics = std::make_unique<bt::StatisticsObserver>(tree);
-    status = tree.tickWhileRunning(std::chrono::milliseconds(period_ms), max_ticks);
+    if (episode) {
+      // The simulation is synchronous (each task node lets one control period pass), so the
+      // tree ticks as fast as the CPU allows; the episode watches every tick.
+      long ticks = 0;
+      do {
+        status = tree.tickOnce();
+        episode->afterTick();
+      } while (status == bt::NodeStatus::RUNNING && (max_ticks == 0 || ++ticks < max_ticks));
+    } else {
+      status = tree.tickWhileRunning(std::chrono::milliseconds(period_ms), max_ticks);
+    }
     if (status == bt::NodeStatus::RUNNING) {
       tree.haltTree();
       std::cerr << "servotree run: stopped after --max-ticks " << max_ticks << " ticks; the tree was halted\n";
@@ -97,6 +144,7 @@ int runTree(const std::vector<std::string>& args) {
     return kInvalidInput;
   }
   if (statistics) statistics->print(std::cerr);
+  if (episode && !episode->finish(status)) return kFailure;
   std::cout << "status: " << status << "\n";
   if (print_blackboard) std::cout << blackboard->toJson() << "\n";
   return status == bt::NodeStatus::SUCCESS ? kSuccess : kFailure;

@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <iostream>
 
+#include "servotree/nodes/register.hpp"
+#include "servotree/nodes/task_plugin.hpp"
+
 namespace servotree::cli {
 
-std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::string>& plugins) {
+std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::string>& plugins,
+                                                     nodes::TaskContextPtr context) {
   auto factory = std::make_unique<bt::BehaviorTreeFactory>();
-  for (const auto& plugin : plugins) factory->registerFromPlugin(plugin);
+  if (!context) context = std::make_shared<nodes::TaskContext>();
+  nodes::registerTaskNodes(*factory, context);
+  for (const auto& plugin : plugins) nodes::loadTaskPlugin(*factory, plugin, context);
   return factory;
 }
 

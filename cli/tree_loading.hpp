@@ -6,12 +6,16 @@
 #include <vector>
 
 #include "servotree/bt/factory.hpp"
+#include "servotree/nodes/task_context.hpp"
 
 namespace servotree::cli {
 
-/// A factory with the built-in nodes, then each plugin of `plugins` loaded.
-/// Throws servotree::bt::RuntimeError naming the plugin that failed.
-std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::string>& plugins);
+/// A factory with the built-in nodes and the task nodes bound to `context` (an empty context when
+/// none is given: the trees load and validate, and a task node fails when ticked without a
+/// robot), then each plugin of `plugins` loaded (task plugins get the same context). Throws
+/// servotree::bt::RuntimeError naming the plugin that failed.
+std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::string>& plugins,
+                                                     nodes::TaskContextPtr context = nullptr);
 
 /// Registers `file` and returns the ID to run: `requested` if given, else the main tree.
 std::string loadTreeFile(bt::BehaviorTreeFactory& factory, const std::string& file, const std::string& requested);

@@ -14,8 +14,12 @@ function(servotree_add_test name)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(part engine cli robot servo sim nodes)
+foreach(part engine cli robot servo sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()
+# The task nodes run against the real simulation, which only their tests may link.
+if(TARGET servotree_sim)
+  add_subdirectory(nodes)
+endif()

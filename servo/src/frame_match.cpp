@@ -1,17 +1,48 @@
 #include "servotree/servo/frame_match.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
 #include "servotree/servo/flow_image.hpp"
+#include "servotree/servo/object_locator.hpp"
 
 namespace servotree::servo {
 
-cv::Mat demoToLiveFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv::Mat& live_gray,
-                       OpticalFlow& flow, const MatchParams& params) {
+namespace {
+
+cv::Mat regionFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv::Mat& live_gray, OpticalFlow& flow,
+                   const MatchParams& params) {
   if (!params.flow_in_region) return flow.compute(demo_gray, live_gray);
   return flow.computeInRegion(demo_gray, live_gray, cv::boundingRect(demo_mask));
+}
+
+}  // namespace
+
+DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
+                            const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params) {
+  DemoLiveFlow out;
+  cv::Mat live_input = live_gray;
+  if (params.locate_object && !demo.view.rgb.empty()) {
+    const std::optional<ObjectLocation> found = locateObject(demo.view.rgb, demo.mask, live_rgb);
+    // Only a clearly better place counts: where the object still roughly lies where the demo
+    // saw it (an occluding finger, a turn), the flow does better on its own.
+    if (found && found->rms_colour_error < params.locate_max_rms_error &&
+        found->rms_colour_error < 0.5 * found->rms_at_demo_position &&
+        std::hypot(found->offset_px.x, found->offset_px.y) > params.locate_min_shift_px) {
+      out.located_shift_px = found->offset_px;
+      // The live image moved back by the offset: the object sits about where the demo saw it.
+      const cv::Mat back = (cv::Mat_<double>(2, 3) << 1, 0, found->offset_px.x, 0, 1, found->offset_px.y);
+      cv::warpAffine(live_gray, live_input, back, live_gray.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                     cv::BORDER_REPLICATE);
+    }
+  }
+  out.flow = regionFlow(demo_gray, demo.mask, live_input, flow, params);
+  if (params.check_consistency)
+    out.valid = flowConsistencyMask(out.flow, flow.compute(live_input, demo_gray), params.consistency);
+  if (out.located_shift_px != cv::Point2f(0, 0)) out.flow += cv::Scalar(out.located_shift_px.x, out.located_shift_px.y);
+  return out;
 }
 
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
@@ -26,9 +57,9 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
   const cv::Mat live_gray = flowInputGray(live.rgb);
   const cv::Mat demo_gray =
       params.flatten_background_px >= 0 ? flattenBackground(demo.gray, demo.mask, params.flatten_background_px) : demo.gray;
-  m.flow = demoToLiveFlow(demo_gray, demo.mask, live_gray, flow, params);
-  if (params.check_consistency)
-    m.flow_valid = flowConsistencyMask(m.flow, flow.compute(live_gray, demo_gray), params.consistency);
+  DemoLiveFlow f = demoToLiveFlow(demo, demo_gray, live.rgb, live_gray, flow, params);
+  m.flow = std::move(f.flow);
+  m.flow_valid = std::move(f.valid);
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();

@@ -158,7 +158,7 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
     if (needs_fit) {
       match = matchFrame(target, live, flow, params.match);
     } else {
-      match.flow = demoToLiveFlow(target.gray, target.mask, live_gray, flow, params.match);
+      match.flow = demoToLiveFlow(target, target.gray, live.rgb, live_gray, flow, params.match).flow;
     }
     if (needs_fit) {
       c.point_quality = pointQualityDistance(match, params.outlier_m);

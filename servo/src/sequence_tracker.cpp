@@ -32,11 +32,15 @@ const char* toString(TrackerActionKind kind) {
 
 namespace {
 
+// A demo whose recorder flagged servo targets says where precision matters in every part: a
+// part without a flag (a retreat) is replayed, never servoed.
 std::vector<std::size_t> servoedFrames(const Demonstration& demo, const std::vector<std::size_t>& frames) {
   std::vector<std::size_t> flagged;
   for (std::size_t k : frames)
     if (demo.frames[k].servo_target) flagged.push_back(k);
-  if (!flagged.empty()) return flagged;
+  const bool demo_has_flags =
+      std::any_of(demo.frames.begin(), demo.frames.end(), [](const DemoFrame& f) { return f.servo_target; });
+  if (demo_has_flags) return flagged;
   std::vector<std::size_t> by_rule{frames.front()};
   for (std::size_t k : frames)
     if (k != frames.front() && isBeforeGripperChange(demo, k)) by_rule.push_back(k);

@@ -9,6 +9,7 @@
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_consistency.hpp"
 #include "servotree/servo/flow_image.hpp"
+#include "servotree/servo/object_locator.hpp"
 #include "support/synthetic_scene.hpp"
 
 namespace servotree::servo {
@@ -196,6 +197,28 @@ TEST(ServoFlowImage, FlattenBackgroundKeepsTheObjectAndAMargin) {
   EXPECT_NEAR(flat.at<std::uint8_t>(5, 5), level, 0.5);                   // beyond it
   EXPECT_NEAR(flat.at<std::uint8_t>(0, 19), level, 0.5);
   EXPECT_THROW(flattenBackground(gray, cv::Mat(10, 10, CV_8UC1), 2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace servotree::servo
+
+namespace servotree::servo {
+namespace {
+
+TEST(ServoObjectLocator, FindsTheDemoObjectWhereverItMovedAndOnlyThen) {
+  cv::Mat demo(128, 128, CV_8UC3, cv::Scalar(180, 150, 110)), live = demo.clone();
+  cv::Mat mask(128, 128, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(demo, cv::Rect(20, 30, 16, 12), cv::Scalar(230, 40, 30), cv::FILLED);
+  cv::rectangle(mask, cv::Rect(20, 30, 16, 12), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(live, cv::Rect(80, 70, 16, 12), cv::Scalar(230, 40, 30), cv::FILLED);
+  const std::optional<ObjectLocation> found = locateObject(demo, mask, live);
+  ASSERT_TRUE(found);
+  EXPECT_FLOAT_EQ(found->offset_px.x, 60.0f);
+  EXPECT_FLOAT_EQ(found->offset_px.y, 40.0f);
+  EXPECT_LT(found->rms_colour_error, 1.0);
+  EXPECT_GT(found->rms_at_demo_position, 50.0);
+  EXPECT_FALSE(locateObject(demo, cv::Mat(128, 128, CV_8UC1, cv::Scalar(0)), live));  // nothing to look for
+  EXPECT_FALSE(locateObject(demo, cv::Mat(128, 128, CV_8UC1, cv::Scalar(255)), live));  // fills the view
 }
 
 }  // namespace

@@ -177,11 +177,14 @@ TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
   // A blue block exactly where the demo's yellow one was: geometry fits perfectly, colour not.
   world_.scene.boxes[0].colour = {40, 90, 230};
   world_.T_base_tcp = demo_pose_;
-  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  // Where the geometry is the same: no looking for the yellow block elsewhere first.
+  ServoParams params;
+  params.match.locate_object = false;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
   const ServoStep s = servo.step(world_.observe());
   EXPECT_EQ(s.status, ServoStatus::FitFailed);
   EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
-  ServoParams no_colour_check;
+  ServoParams no_colour_check = params;
   no_colour_check.max_mean_colour_error = 0.0;
   KeyframeServo geometric(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, no_colour_check);
   const ServoStep g = geometric.step(world_.observe());  // geometry alone accepts the match

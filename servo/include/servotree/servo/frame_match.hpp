@@ -28,6 +28,14 @@ struct MatchParams {
   // the only place correspondences come from; false: the whole image at full effort.
   bool flow_in_region = true;
   FlowConsistencyParams consistency;
+  // Find the demo's object in the live image before the flow (object_locator.hpp): the live
+  // image is shifted by the located offset when it exceeds locate_min_shift_px, the match's RMS
+  // colour error is under locate_max_rms_error and under half of that at the demo's position.
+  // Off by default: in whole shape-sorting episodes it let selection prefer demos whose object
+  // lay far away and turned, which the servo then could not finish (docs/servo.md).
+  bool locate_object = false;
+  double locate_min_shift_px = 6.0;
+  double locate_max_rms_error = 60.0;
 };
 
 struct FrameMatch {
@@ -47,9 +55,17 @@ struct FrameMatch {
 std::optional<double> meanInlierColourError(const FrameMatch& match);
 
 // The demo -> live flow as matchFrame computes it: in region mode around the demo's mask when
-// params.flow_in_region.
-cv::Mat demoToLiveFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv::Mat& live_gray,
-                       OpticalFlow& flow, const MatchParams& params);
+// params.flow_in_region; first shifted by where locateObject finds the demo's object when
+// params.locate_object and the object lies more than locate_min_shift_px away; with the
+// forward-backward consistency mask when params.check_consistency (else `valid` is empty).
+// `demo_gray` is the demo's flow input (its grey image, maybe with the background flattened).
+struct DemoLiveFlow {
+  cv::Mat flow;   // CV_32FC2, demo -> live in live image coordinates
+  cv::Mat valid;  // CV_8UC1 consistency mask, or empty
+  cv::Point2f located_shift_px{0, 0};  // the object location's shift applied first, or 0
+};
+DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
+                            const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params);
 
 // Throws std::invalid_argument if the live observation's images do not match its intrinsics or
 // the demo's image size.

@@ -89,7 +89,8 @@ using KeyframeSource = std::function<DemoKeyframe(std::size_t frame)>;
 class SequenceTracker {
  public:
   // Plans the replay of `part` of `demo`. Servoed frames are the part's frames flagged
-  // servo_target; when none is, the part's first frame and every frame before a gripper change.
+  // servo_target; when no frame of the demo is flagged, the part's first frame and every frame
+  // before a gripper change.
   // A part whose first frame is not servoed starts where the robot is (Anchor): it continues the
   // part before it. Until a servo item of the part converges, replayed waypoints are the demo's
   // recorded poses in the base frame (the place the part goes to was seen there); after one,

@@ -35,7 +35,14 @@ struct ServoParams {
   double max_threshold = 1.0;          // up to this
   int max_consecutive_fit_failures = 5;
 
-  ServoParams() { match.ransac.dof = FitDof::XyzYaw; }
+  // The forward-backward check drops flow that the backward pass does not confirm: along the
+  // object's outline it is pulled towards the table's or the fingers' motion, which biased the
+  // converged yaw by up to 1.5 degrees with the block turned against the table (servo-check
+  // --parts on development scenes); it costs a second flow computation per servo step.
+  ServoParams() {
+    match.ransac.dof = FitDof::XyzYaw;
+    match.check_consistency = true;
+  }
 };
 
 enum class ServoStatus {

@@ -1,0 +1,68 @@
+#include "servotree/nodes/select_demo.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "servotree/nodes/robot_servo.hpp"
+
+namespace servotree::nodes {
+
+bt::PortsList SelectDemo::providedPorts() {
+  bt::PortsList ports = rankingPorts();
+  ports.insert(bt::InputPort<double>("max_score", std::numeric_limits<double>::infinity(),
+                                     "FAILURE when the best candidate scores above this (default: no limit)"));
+  ports.insert(bt::OutputPort<std::string>("demo", "{demo}", "name of the selected demonstration"));
+  ports.insert(bt::OutputPort<std::string>("object", "{object}", "target object of the selected demonstration"));
+  ports.insert(bt::OutputPort<double>("score", "{score}", "the selected demonstration's distance (lower is better)"));
+  ports.insert(reasonPort());
+  return ports;
+}
+
+bt::NodeStatus SelectDemo::tick() {
+  RankingRequest request;
+  request.distance = input<std::string>("distance");
+  request.weights = input<std::string>("weights");
+  request.objects = splitList(input<std::string>("objects"));
+  request.part = input<std::string>("part");
+  request.names = splitList(input<std::string>("demos"));
+  const double max_score = input<double>("max_score");
+  if (std::isnan(max_score)) invalid("max_score is not a number");
+  try {
+    ranker_.prepare(context(), request);
+  } catch (const std::exception& e) {
+    invalid(e.what());
+  }
+
+  TaskContext& ctx = context();
+  const servo::Observation live = toServoObservation(arm().observe());
+  servo::Ranking ranking;
+  try {
+    ranking = ranker_.rank(ctx, live, ctx.selections++);
+  } catch (const std::exception& e) {
+    invalid(e.what());
+  }
+
+  const std::string distance = servo::toString(ranker_.distance());
+  JsonObject json = rankingJson(ranking, ctx.pool, ranker_.distance(), ranker_.part());
+  json.add("max_score", max_score);
+  if (!ranking.best) {
+    emitStep("select", "no candidate has a finite " + distance + " score", json);
+    std::string why;
+    for (const servo::CandidateScore& c : ranking.candidates)
+      why += (why.empty() ? "" : "; ") + c.name + (c.note.empty() ? "" : ": " + c.note);
+    return fail("no candidate has a finite " + distance + " score (" + why + ")");
+  }
+  const servo::CandidateScore& best = ranking.candidates[*ranking.best];
+  if (best.score > max_score) {
+    emitStep("select", "nothing under max_score " + formatShort(max_score) + ": best " + rankingSummary(ranking, ranker_.distance()), json);
+    return fail("the best candidate " + best.name + " scores " + formatShort(best.score) + " (" + distance +
+                "), above max_score " + formatShort(max_score));
+  }
+  emitStep("select", "selected " + rankingSummary(ranking, ranker_.distance()), json);
+  output("demo", best.name);
+  output("object", ctx.pool[best.index].demo.target_object);
+  output("score", best.score);
+  return bt::NodeStatus::SUCCESS;
+}
+
+}  // namespace servotree::nodes

@@ -1,0 +1,53 @@
+// SelectDemo picks the demonstration of the block the wrist camera sees, and reports every
+// candidate's score.
+#include <gtest/gtest.h>
+
+#include "nodes_test_util.hpp"
+
+using namespace servotree;
+using nodes::test::recordedPool;
+using nodes::test::Rig;
+using nodes::test::treeXml;
+
+TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
+  // All three demos come from scene seed 0; in the live scene only the square is (about) where
+  // its demo saw it, the other two blocks are out of the home view.
+  Rig rig(recordedPool({"square", "circle", "triangle"}));
+  rig.moveBlock("square", -0.01, 0.005, -8 * M_PI / 180);
+  rig.putOutOfView("circle", 0.40);
+  rig.putOutOfView("triangle", 0.52);
+  ASSERT_GT(rig.pixelsOf("square"), 200);
+  ASSERT_EQ(rig.pixelsOf("circle"), 0);
+  ASSERT_EQ(rig.pixelsOf("triangle"), 0);
+
+  bt::Tree tree = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo name="pick"/>)"));
+  ASSERT_EQ(tree.tickOnce(), bt::NodeStatus::SUCCESS);
+  auto bb = tree.rootBlackboard();
+  EXPECT_EQ(bb->get<std::string>("demo"), "square_0");
+  EXPECT_EQ(bb->get<std::string>("object"), "square");
+  EXPECT_EQ(rig.context->selections, 1u);
+
+  const auto selects = rig.eventsOf("select");
+  ASSERT_EQ(selects.size(), 1u);
+  const nodes::StepEvent& e = selects[0];
+  std::cout << e.message << "\n" << e.json << "\n";
+  EXPECT_EQ(e.message.rfind("selected square_0 (reprojection ", 0), 0u) << e.message;
+  EXPECT_EQ(e.message.find('\n'), std::string::npos);
+  for (const char* name : {"square_0", "circle_0", "triangle_0"})
+    EXPECT_NE(e.json.find(std::string("\"name\":\"") + name + "\""), std::string::npos) << e.json;
+  EXPECT_NE(e.json.find("\"best\":\"square_0\""), std::string::npos) << e.json;
+
+  // A limit below the best score turns the same view into a FAILURE with a reason.
+  const double score = bb->get<double>("score");
+  EXPECT_GT(score, 0.0) << "the moved square does not match its demo exactly";
+  bt::Tree strict = rig.factory->createTreeFromText(
+      treeXml("<SelectDemo name=\"strict\" max_score=\"" + std::to_string(score * 0.5) + "\"/>"));
+  EXPECT_EQ(strict.tickOnce(), bt::NodeStatus::FAILURE);
+  EXPECT_NE(strict.rootBlackboard()->get<std::string>("reason").find("above max_score"), std::string::npos);
+
+  // The filter narrows the candidates: with circles only, the circle demo is picked (and scores badly).
+  bt::Tree circles = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo objects="circle"/>)"));
+  ASSERT_EQ(circles.tickOnce(), bt::NodeStatus::SUCCESS);
+  EXPECT_EQ(circles.rootBlackboard()->get<std::string>("demo"), "circle_0");
+  EXPECT_GT(circles.rootBlackboard()->get<double>("score"), score);
+}

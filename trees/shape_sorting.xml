@@ -1,0 +1,54 @@
+<?xml version="1.0"?>
+<!--
+  Shape sorting, FlowControl-C (conditional servoing): for each step, compare the wrist view
+  with the first frame of every demonstration of every block, pick the best one (blackboard
+  entry `distance`: reprojection by default, point_quality, colour_quality, learned, random),
+  servo its grasp part, grasp, servo its insert part, release, and go back to the home pose;
+  repeat until no demonstration matches what the camera sees (no block is left).
+  Run it on the simulated Panda (the default demonstration pool is recorded once):
+    servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000
+    servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000 --set distance=point_quality
+  One step is the SubTree SortOneBlock: change it to change what a step does.
+-->
+<root BTCPP_format="4" main_tree_to_execute="ShapeSorting">
+
+  <BehaviorTree ID="ShapeSorting">
+    <Sequence>
+      <Script code="steps := 0; sorted := 0; step_failed := false"/>
+      <GoHome/>
+      <Inverter name="until_no_block_is_left">
+        <KeepRunningUntilFailure>
+          <Sequence>
+            <ScriptCondition name="steps_left" code="steps &lt; 6"/>
+            <AnyDemoMatches name="a_block_is_left"/>
+            <Script code="steps += 1"/>
+            <Fallback>
+              <SubTree ID="SortOneBlock" distance="{distance}" sorted="{sorted}"/>
+              <Script name="note_the_failure" code="step_failed := true"/>
+            </Fallback>
+            <ScriptCondition name="step_succeeded" code="!step_failed"/>
+          </Sequence>
+        </KeepRunningUntilFailure>
+      </Inverter>
+      <ScriptCondition name="every_step_succeeded" code="!step_failed &amp;&amp; sorted &gt; 0"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <BehaviorTree ID="SortOneBlock">
+    <Sequence>
+      <SelectDemo distance="{distance}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
+      <ServoToFrame name="servo_grasp" demo="{demo}" part="grasp"/>
+      <Grasp/>
+      <Insert demo="{demo}"/>
+      <GoHome/>
+      <Script code="sorted += 1"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <TreeNodesModel>
+    <SubTree ID="SortOneBlock">
+      <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <inout_port name="sorted">blocks sorted so far</inout_port>
+    </SubTree>
+  </TreeNodesModel>
+</root>
