@@ -12,7 +12,7 @@ packages=(
   # engine/: XML parser; tests and benchmarks
   libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
   # servo/: geometry, vision, demo manifests
-  libeigen3-dev libopencv-dev libopencv-contrib-dev nlohmann-json3-dev
+  libeigen3-dev libopencv-dev libopencv-contrib-dev nlohmann-json3-dev libpcl-dev
   # sim/: physics, inverse kinematics, headless rendering
   libbullet-dev libnlopt-dev libnlopt-cxx-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri

@@ -4,7 +4,7 @@
   with the first frame of every demonstration of every block, pick the best one (blackboard
   entry `distance`: reprojection by default, point_quality, colour_quality, learned, random),
   servo its grasp part, grasp, servo its insert part, release, and go back to the home pose;
-  repeat until no demonstration matches what the camera sees (no block is left).
+  repeat while the wrist depth shows a block-sized object on the table (ObjectsOnTable).
   Run it on the simulated Panda (the default demonstration pool is recorded once):
     servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000
     servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000 --set distance=point_quality
@@ -20,7 +20,7 @@
         <KeepRunningUntilFailure>
           <Sequence>
             <ScriptCondition name="steps_left" code="steps &lt; 6"/>
-            <AnyDemoMatches name="a_block_is_left"/>
+            <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
               <SubTree ID="SortOneBlock" distance="{distance}" sorted="{sorted}"/>

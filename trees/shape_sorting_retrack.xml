@@ -17,7 +17,7 @@
         <KeepRunningUntilFailure>
           <Sequence>
             <ScriptCondition name="steps_left" code="steps &lt; 6"/>
-            <AnyDemoMatches name="a_block_is_left"/>
+            <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
               <SubTree ID="SortOneBlockRetracking" distance="{distance}" sorted="{sorted}"/>

@@ -5,6 +5,8 @@
 #include "servotree/nodes/grasp.hpp"
 #include "servotree/nodes/insert.hpp"
 #include "servotree/nodes/is_holding.hpp"
+#include "servotree/nodes/objects_on_table.hpp"
+#include "servotree/nodes/recover.hpp"
 #include "servotree/nodes/select_demo.hpp"
 #include "servotree/nodes/servo_to_frame.hpp"
 
@@ -36,8 +38,8 @@ void registerTaskNodes(bt::BehaviorTreeFactory& factory, TaskContextPtr context)
   registerTaskNode<IsHolding>(factory, "IsHolding", context);
   registerTaskNode<AnyDemoMatches>(factory, "AnyDemoMatches", context);
   registerTaskNode<GoHome>(factory, "GoHome", context);
-  // Recover: registered here by its own engineer, as
-  //   registerRecover(factory, context);   // from servotree/nodes/recover.hpp
+  registerTaskNode<ObjectsOnTable>(factory, "ObjectsOnTable", context);
+  registerRecover(factory, context);
 }
 
 }  // namespace servotree::nodes

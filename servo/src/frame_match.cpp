@@ -1,6 +1,8 @@
 #include "servotree/servo/frame_match.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -39,8 +41,35 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
     }
   }
   out.flow = regionFlow(demo_gray, demo.mask, live_input, flow, params);
-  if (params.check_consistency)
-    out.valid = flowConsistencyMask(out.flow, flow.compute(live_input, demo_gray), params.consistency);
+  if (params.check_consistency) {
+    // The backward flow only matters where the object's pixels land in the live image: the
+    // mask's box moved by the forward flow's median there, in region mode like the forward pass.
+    cv::Mat backward;
+    if (params.flow_in_region) {
+      const cv::Rect box = cv::boundingRect(demo.mask);
+      std::vector<float> du, dv;
+      for (int v = box.y; v < box.y + box.height; ++v)
+        for (int u = box.x; u < box.x + box.width; ++u)
+          if (demo.mask.at<std::uint8_t>(v, u)) {
+            const cv::Vec2f f = out.flow.at<cv::Vec2f>(v, u);
+            du.push_back(f[0]);
+            dv.push_back(f[1]);
+          }
+      const auto median = [](std::vector<float>& x) {
+        if (x.empty()) return 0.0f;
+        std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+        return x[x.size() / 2];
+      };
+      const cv::Rect live_box = (box + cv::Point(static_cast<int>(std::lround(median(du))),
+                                                 static_cast<int>(std::lround(median(dv))))) &
+                                cv::Rect(0, 0, live_input.cols, live_input.rows);
+      backward = live_box.area() > 0 ? flow.computeInRegion(live_input, demo_gray, live_box)
+                                     : flow.compute(live_input, demo_gray);
+    } else {
+      backward = flow.compute(live_input, demo_gray);
+    }
+    out.valid = flowConsistencyMask(out.flow, backward, params.consistency);
+  }
   if (out.located_shift_px != cv::Point2f(0, 0)) out.flow += cv::Scalar(out.located_shift_px.x, out.located_shift_px.y);
   return out;
 }

@@ -15,5 +15,6 @@ servotree_add_test(servo_tests
     test_sequence_tracker.cpp
     test_selection.cpp
     test_mlp.cpp
+    test_table_clusters.cpp
   LIBS servotree::servo nlohmann_json::nlohmann_json)
 target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

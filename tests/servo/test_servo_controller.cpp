@@ -177,9 +177,11 @@ TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
   // A blue block exactly where the demo's yellow one was: geometry fits perfectly, colour not.
   world_.scene.boxes[0].colour = {40, 90, 230};
   world_.T_base_tcp = demo_pose_;
-  // Where the geometry is the same: no looking for the yellow block elsewhere first.
+  // The colour check alone: no looking for the yellow block elsewhere first, and no
+  // forward-backward check (which already drops most of this flow as inconsistent).
   ServoParams params;
   params.match.locate_object = false;
+  params.match.check_consistency = false;
   KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
   const ServoStep s = servo.step(world_.observe());
   EXPECT_EQ(s.status, ServoStatus::FitFailed);

@@ -1,0 +1,382 @@
+// Recover in the real simulation: the Bullet world, the EGL wrist camera and grasp demos the
+// expert recorded. Block poses are set and judged here from the simulator's ground truth; the
+// node sees only the wrist camera and the TCP pose. The DISABLED_ tests print the figures of
+// docs/recover.md (run them with --gtest_also_run_disabled_tests --gtest_filter='*Measure*').
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "recording_to_demo.hpp"
+#include "servotree/bt/factory.hpp"
+#include "servotree/nodes/recover.hpp"
+#include "servotree/nodes/robot_servo.hpp"
+#include "servotree/nodes/tracker_driver.hpp"
+#include "servotree/robot/pose.hpp"
+#include "servotree/servo/ranking.hpp"
+#include "servotree/servo/sequence_tracker.hpp"
+#include "servotree/servo/table_clusters.hpp"
+#include "servotree/sim/recorder.hpp"
+#include "servotree/sim/sim_robot.hpp"
+#include "servotree/sim/world.hpp"
+
+namespace servotree::nodes {
+namespace {
+
+const std::vector<std::string> kBlocks = {"square", "circle", "triangle"};
+
+const sim::SceneSpec& shapeSorting() {
+  static const sim::SceneSpec scene = sim::loadScene(std::string(SERVOTREE_SOURCE_DIR) + "/sim/scenes/shape_sorting.json");
+  return scene;
+}
+
+// The expert's grasp-and-insert demo of `block` in scene seed 0, named "<block>_0"; recorded once
+// per program (a recording renders every frame).
+const servo::Demonstration& recordedDemo(const std::string& block) {
+  static std::map<std::string, servo::Demonstration> demos;
+  if (auto it = demos.find(block); it != demos.end()) return it->second;
+  const sim::Recording rec = sim::recordExpertEpisode(shapeSorting(), 0, block);
+  if (!rec.result.success) throw std::runtime_error("the expert failed to record " + block + ": " + rec.result.failure);
+  return demos.emplace(block, cli::sim_util::toDemonstration(rec, block + "_0")).first->second;
+}
+
+servo::DemoSet poolOf(const std::vector<std::string>& blocks) {
+  std::vector<servo::Demonstration> demos;
+  for (const std::string& b : blocks) demos.push_back(recordedDemo(b));
+  return servo::DemoSet::fromDemonstrations(std::move(demos));
+}
+
+std::string recoverTree(const std::string& attributes = "") {
+  return "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Recover " + attributes +
+         "/></BehaviorTree></root>";
+}
+
+struct Rig {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::SimRobot> robot;
+  TaskContextPtr context = std::make_shared<TaskContext>();
+  bt::BehaviorTreeFactory factory;
+  std::vector<StepEvent> events;
+
+  explicit Rig(std::uint64_t scene_seed, servo::DemoSet pool = poolOf({"square"}),
+               const sim::SimRobotOptions& options = {}) {
+    world = std::make_unique<sim::World>(shapeSorting(), scene_seed);
+    robot = std::make_unique<sim::SimRobot>(*world, options);
+    context->robot = robot.get();
+    context->pool = std::move(pool);
+    context->flow = servo::makeOpticalFlow("dis");
+    context->seed = scene_seed;
+    context->report = [this](const StepEvent& e) { events.push_back(e); };
+    registerRecover(factory, context);
+  }
+  ~Rig() { context->report = nullptr; }
+
+  int block(const std::string& name) const { return shapeSorting().blockIndex(name); }
+  void placeBlock(const std::string& name, double x_m, double y_m, double yaw_rad = 0.0) {
+    Eigen::Isometry3d T = world->blockPose(block(name));
+    T.translation().head<2>() = Eigen::Vector2d(x_m, y_m);
+    T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    world->placeBlock(block(name), T);
+    world->stepFor(0.2);
+  }
+  /// The wrist camera's mask of the block now (ground truth).
+  cv::Mat maskOf(const std::string& name) {
+    const sim::RenderedImages images = robot->renderWrist();
+    return images.mask == sim::kFirstBlockId + block(name);
+  }
+  int pixelsOf(const std::string& name) { return cv::countNonZero(maskOf(name)); }
+  bool moveTcp(const Eigen::Isometry3d& T) {
+    if (!robot->commandTcp(robot::TcpTarget::fullPose(T))) return false;
+    for (int i = 0; i < 300; ++i) {
+      const robot::MotionReport r = robot->advance();
+      if (r.state == robot::MotionState::kReached) return true;
+      if (r.state == robot::MotionState::kFault || r.state == robot::MotionState::kBlocked) return false;
+    }
+    return false;
+  }
+  bool moveTcp(const Eigen::Vector3d& p_m) { return moveTcp(robot::gripperDownPose(p_m, 0.0)); }
+  /// Ticks the tree to the end, one control period per tick.
+  bt::NodeStatus run(bt::Tree& tree) {
+    bt::NodeStatus status = bt::NodeStatus::RUNNING;
+    for (int i = 0; i < 3000 && status == bt::NodeStatus::RUNNING; ++i) status = tree.tickOnce();
+    return status;
+  }
+  std::string messages() const {
+    std::string out;
+    for (const StepEvent& e : events) out += "  " + e.kind + ": " + e.message + "\n";
+    return out;
+  }
+  /// The score of `demo` against the view now (the context's default distance, reprojection).
+  double scoreNow(const std::string& demo) {
+    servo::SelectionParams params;
+    params.filter.part = "grasp";
+    params.filter.names = {demo};
+    params.keep_diagnostics = false;
+    return servo::rankDemonstrations(toServoObservation(robot->observe()), context->pool, *context->flow, params)
+        .candidates.front()
+        .score;
+  }
+};
+
+Eigen::Vector2d centroidPx(const cv::Mat& mask) {
+  const cv::Moments m = cv::moments(mask, true);
+  return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+// The square fell from the fingers between the home view's edge and the sorter box, where the
+// camera at the observation pose does not see it. Lifted straight up, the camera sees it below;
+// the observation pose shows no square, so Recover goes above the cluster, showing it where the
+// demo shows its square, and ends there with the square in view and its demo matching.
+TEST(Recover, FindsADroppedBlockOutsideTheObservationViewAndEndsWithItInView) {
+  Rig rig(0);
+  rig.placeBlock("square", 0.30, 0.08, 0.5);
+  ASSERT_EQ(rig.pixelsOf("square"), 0) << "the home view must not see the square";
+  ASSERT_TRUE(rig.moveTcp(Eigen::Vector3d(0.30, 0.08, 0.16)));
+  rig.robot->commandGripper(robot::GripperCommand::kClose);
+  for (int i = 0; i < 10; ++i) rig.robot->advance();
+  ASSERT_LT(rig.robot->observe().gripper_width_m, 0.01);
+
+  bt::Tree tree = rig.factory.createTreeFromText(recoverTree());
+  ASSERT_EQ(rig.run(tree), bt::NodeStatus::SUCCESS) << tree.rootBlackboard()->get<std::string>("reason") << "\n"
+                                                    << rig.messages();
+  const auto bb = tree.rootBlackboard();
+  EXPECT_EQ(bb->get<std::string>("demo"), "square_0");
+  EXPECT_EQ(bb->get<std::string>("object"), "square");
+  EXPECT_LE(bb->get<double>("score"), Recover::kDefaultMaxScore);
+  EXPECT_EQ(bb->get<int>("clusters_visited"), 1) << rig.messages();
+
+  const robot::Observation o = rig.robot->observe();
+  EXPECT_GT(o.gripper_width_m, 0.07) << "the fingers are open";
+  const servo::DemoFrame& first = recordedDemo("square").frames[0];
+  EXPECT_NEAR(o.T_base_tcp.translation().z(), first.T_base_tcp.translation().z(), 0.003) << "at the observation height";
+  EXPECT_LT(robot::rotationDistance(o.T_base_tcp, first.T_base_tcp), 0.02) << "with its orientation";
+  const cv::Mat mask = rig.maskOf("square");
+  ASSERT_GT(cv::countNonZero(mask), 400) << "the square is in view";
+  EXPECT_LT((centroidPx(mask) - centroidPx(first.mask)).norm(), 12.0) << "where the demo shows it";
+  EXPECT_LE(rig.scoreNow("square_0"), Recover::kDefaultMaxScore);
+  EXPECT_LT((rig.world->blockPose(rig.block("square")).translation().head<2>() - Eigen::Vector2d(0.30, 0.08)).norm(), 0.005)
+      << "the search never touched the block";
+  bool seen_from_lift = false;
+  for (const StepEvent& e : rig.events) seen_from_lift |= e.message.find("seen from lift") != std::string::npos;
+  EXPECT_TRUE(seen_from_lift) << rig.messages();
+}
+
+// Nothing lost: from wherever the failed step left the arm, Recover lifts, goes to the
+// observation pose and, the demo matching there, succeeds without searching.
+TEST(Recover, SucceedsAtTheObservationPoseWhenADemoMatchesThere) {
+  Rig rig(0);
+  ASSERT_TRUE(rig.moveTcp(Eigen::Vector3d(0.45, -0.05, 0.12)));
+  bt::Tree tree = rig.factory.createTreeFromText(recoverTree());
+  ASSERT_EQ(rig.run(tree), bt::NodeStatus::SUCCESS) << rig.messages();
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("clusters_visited"), 0);
+  EXPECT_EQ(tree.rootBlackboard()->get<std::string>("demo"), "square_0");
+  const Eigen::Isometry3d T = rig.robot->observe().T_base_tcp;
+  EXPECT_LT((T.translation() - recordedDemo("square").frames[0].T_base_tcp.translation()).norm(), 0.003);
+}
+
+// The square is gone from every table position the robot can see. The clusters (the other two
+// blocks and whatever else is block-sized) are visited as far as the workspace allows, a refused
+// pose is skipped with a note, and the node fails with the search's summary.
+TEST(Recover, FailsWithTheSearchSummaryWhenNoClusterMatchesAndSkipsRefusedPoses) {
+  sim::SimRobotOptions options;
+  options.workspace.max_m.x() = 0.65;  // the pose that shows the triangle lies beyond
+  Rig rig(0, poolOf({"square"}), options);
+  rig.placeBlock("square", 0.95, 0.50);
+  bt::Tree tree = rig.factory.createTreeFromText(recoverTree());
+  ASSERT_EQ(rig.run(tree), bt::NodeStatus::FAILURE) << rig.messages();
+  const std::string reason = tree.rootBlackboard()->get<std::string>("reason");
+  EXPECT_NE(reason.find("searched 1 clusters, best score "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("above max_score " + formatShort(Recover::kDefaultMaxScore)), std::string::npos) << reason;
+  EXPECT_NE(reason.find("skipped"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("above the workspace maximum 0.650 m"), std::string::npos) << reason;
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("clusters_visited"), 1);
+}
+
+TEST(Recover, HaltingStopsTheArm) {
+  Rig rig(0);
+  ASSERT_TRUE(rig.moveTcp(Eigen::Vector3d(0.45, -0.05, 0.12)));
+  bt::Tree tree = rig.factory.createTreeFromText(recoverTree());
+  // Past the fingers' opening, on the way up.
+  for (int i = 0; i < 12; ++i) ASSERT_EQ(tree.tickOnce(), bt::NodeStatus::RUNNING);
+  const double z_m = rig.robot->observe().T_base_tcp.translation().z();
+  ASSERT_GT(z_m, 0.125) << "the lift has begun";
+  tree.haltTree();
+  for (int i = 0; i < 20; ++i) rig.robot->advance();
+  EXPECT_NEAR(rig.robot->observe().T_base_tcp.translation().z(), z_m, 0.003);
+}
+
+// A grasp demo with blank images: enough for the checks that run before anything moves.
+servo::DemoSet blankPool() {
+  servo::Demonstration d;
+  d.name = "blank_0";
+  d.target_object = "square";
+  d.intrinsics = {246, 246, 128, 128, 256, 256};
+  servo::DemoFrame f;
+  f.part = "grasp";
+  f.rgb = cv::Mat(256, 256, CV_8UC3, cv::Scalar(120, 110, 100));
+  f.depth_m = cv::Mat(256, 256, CV_32FC1, cv::Scalar(0.3));
+  f.mask = cv::Mat(256, 256, CV_8UC1, cv::Scalar(0));
+  d.frames.push_back(f);
+  return servo::DemoSet::fromDemonstrations({d});
+}
+
+TEST(Recover, InvalidPortsAreConfigurationErrors) {
+  sim::SimRobotOptions no_camera;
+  no_camera.render = false;
+  Rig rig(0, blankPool(), no_camera);
+  bt::Tree unknown_object = rig.factory.createTreeFromText(recoverTree("objects=\"pyramid\""));
+  EXPECT_THROW(unknown_object.tickOnce(), bt::RuntimeError);
+  bt::Tree negative = rig.factory.createTreeFromText(recoverTree("max_clusters=\"-1\""));
+  EXPECT_THROW(negative.tickOnce(), bt::RuntimeError);
+  bt::Tree no_mask = rig.factory.createTreeFromText(recoverTree());
+  try {
+    no_mask.tickOnce();
+    FAIL() << "expected bt::RuntimeError";
+  } catch (const bt::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("foreground mask"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(registerRecover(rig.factory, rig.context), bt::LogicError);
+  EXPECT_THROW(registerRecover(rig.factory, nullptr), bt::RuntimeError);
+}
+
+// --- figures for docs/recover.md ------------------------------------------------------------
+
+struct Summary {
+  std::vector<double> values;
+  std::string text() const {
+    if (values.empty()) return "n 0";
+    std::vector<double> v = values;
+    std::sort(v.begin(), v.end());
+    const auto under = std::count_if(v.begin(), v.end(), [](double x) { return x <= Recover::kDefaultMaxScore; });
+    char buffer[128];
+    std::snprintf(buffer, sizeof(buffer), "n %zu, min %.1f, median %.1f, max %.1f, %d under max_score", v.size(), v.front(),
+                  v[v.size() / 2], v.back(), static_cast<int>(under));
+    return buffer;
+  }
+};
+
+// Scenes 0-19, each block with its seed-0 grasp demo alone as the pool: the demo's reprojection
+// score at the home pose with the block where the scene put it and with the block taken off the
+// table; then, from the pose Recover moves to for the block's cluster (found from the home view),
+// with the block there, taken away, and, for every other block's cluster, that block shown where
+// the demo shows its own; and from the pose that puts the block's cluster on the optical axis.
+TEST(Recover, DISABLED_MeasureScoresWhereRecoverRanks) {
+  std::map<std::string, Summary> home, home_absent, aligned, aligned_absent, other, centred;
+  int refused = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed)
+    for (const std::string& b : kBlocks) {
+      Rig rig(seed, poolOf({b}));
+      const std::string demo = b + "_0";
+      const servo::DemoSet& pool = rig.context->pool;
+      const std::optional<Eigen::Vector2d> ray = foregroundRay(pool.target(0, 0));
+      ASSERT_TRUE(ray);
+      const robot::Observation o = rig.robot->observe();
+      const Eigen::Isometry3d T_obs = o.T_base_tcp;
+      home[b].values.push_back(rig.scoreNow(demo));
+      const std::vector<servo::TableCluster> clusters =
+          servo::findTableClusters(toServoObservation(o).view(), T_obs * o.T_tcp_cam);
+      const auto clusterOf = [&](const std::string& block) -> const servo::TableCluster* {
+        const Eigen::Vector2d p = rig.world->blockPose(rig.block(block)).translation().head<2>();
+        for (const servo::TableCluster& c : clusters)
+          if ((c.centroid_base.head<2>() - p).norm() < 0.02) return &c;
+        return nullptr;
+      };
+      const Eigen::Isometry3d kept = rig.world->blockPose(rig.block(b));
+      for (const std::string& o_block : kBlocks) {
+        const servo::TableCluster* c = clusterOf(o_block);
+        if (o_block == b || !c) continue;
+        const auto T = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, *ray, c->centroid_base);
+        if (T && rig.moveTcp(*T)) other[b].values.push_back(rig.scoreNow(demo));
+      }
+      const servo::TableCluster* mine = clusterOf(b);
+      rig.moveTcp(T_obs);
+      rig.placeBlock(b, 0.95, 0.50);
+      home_absent[b].values.push_back(rig.scoreNow(demo));
+      rig.world->placeBlock(rig.block(b), kept);
+      rig.world->stepFor(0.2);
+      if (!mine) continue;
+      // The simpler rule for comparison: the cluster on the optical axis.
+      const auto T_centre = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, Eigen::Vector2d::Zero(), mine->centroid_base);
+      if (T_centre && rig.moveTcp(*T_centre)) centred[b].values.push_back(rig.scoreNow(demo));
+      const auto T = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, *ray, mine->centroid_base);
+      if (!T || !rig.moveTcp(*T)) {
+        ++refused;
+        continue;
+      }
+      aligned[b].values.push_back(rig.scoreNow(demo));
+      rig.placeBlock(b, 0.95, 0.50);
+      aligned_absent[b].values.push_back(rig.scoreNow(demo));
+    }
+  for (const std::string& b : kBlocks) {
+    std::printf("%s_0 at home: block there %s | block gone %s\n", b.c_str(), home[b].text().c_str(),
+                home_absent[b].text().c_str());
+    std::printf("%s_0 at its cluster's pose: block there %s | block gone %s | another block there %s\n", b.c_str(),
+                aligned[b].text().c_str(), aligned_absent[b].text().c_str(), other[b].text().c_str());
+    std::printf("%s_0 with the block's cluster on the optical axis instead: %s\n", b.c_str(), centred[b].text().c_str());
+  }
+  std::printf("cluster poses refused (workspace, joint limits): %d\n", refused);
+}
+
+// A block dropped at table positions outside (or at the edge of) the home view, the arm 16 cm
+// above it; Recover with the three seed-0 demos, restricted to the dropped block's object as a
+// tree would after a drop; then the grasp part of the demo it reports, replayed from there.
+TEST(Recover, DISABLED_MeasureRecoverThenGrasp) {
+  const std::vector<Eigen::Vector2d> spots = {{0.30, 0.08}, {0.33, 0.09}, {0.36, 0.10},
+                                              {0.36, -0.44}, {0.42, -0.45}, {0.30, -0.42}};
+  int trials = 0, found = 0, right_demo = 0, in_view = 0, held = 0;
+  for (std::size_t k_block = 0; k_block < kBlocks.size(); ++k_block)
+    for (std::size_t k = 0; k < spots.size(); ++k) {
+      const std::string& b = kBlocks[k_block];
+      Rig rig(0, poolOf(kBlocks));
+      rig.placeBlock(b, spots[k].x(), spots[k].y(), 0.4 * static_cast<double>(k) + static_cast<double>(k_block));
+      const int home_px = rig.pixelsOf(b);
+      if (!rig.moveTcp(Eigen::Vector3d(spots[k].x(), spots[k].y(), 0.16))) continue;
+      bt::Tree tree = rig.factory.createTreeFromText(recoverTree("objects=\"" + b + "\""));
+      int ticks = 0;
+      bt::NodeStatus status = bt::NodeStatus::RUNNING;
+      while (status == bt::NodeStatus::RUNNING && ticks < 3000) {
+        status = tree.tickOnce();
+        ++ticks;
+      }
+      ++trials;
+      const auto bb = tree.rootBlackboard();
+      std::printf("%-8s at (%.2f, %.2f), %3d px at home: %s after %d ticks, %d clusters", b.c_str(), spots[k].x(),
+                  spots[k].y(), home_px, std::string(bt::toString(status)).c_str(), ticks, bb->get<int>("clusters_visited"));
+      if (status != bt::NodeStatus::SUCCESS) {
+        std::printf(": %s\n", bb->get<std::string>("reason").c_str());
+        continue;
+      }
+      ++found;
+      const std::string demo = bb->get<std::string>("demo");
+      const int px = rig.pixelsOf(b);
+      right_demo += demo == b + "_0";
+      in_view += px > 300;
+      std::printf(", %s %.1f, %d px", demo.c_str(), bb->get<double>("score"), px);
+      const servo::Demonstration full = rig.context->pool.loadFull(*rig.context->pool.find(demo));
+      servo::SequenceTracker tracker(full, "grasp", *rig.context->flow, rig.context->sequence);
+      TrackerDriver driver(*rig.robot, tracker);
+      DriverTick t;
+      for (int i = 0; i < 1500; ++i) {
+        t = driver.tick();
+        if (t.done() || t.failed()) break;
+      }
+      for (int i = 0; i < 10; ++i) rig.robot->advance();
+      const double width_m = rig.robot->observe().gripper_width_m;
+      const bool ok = t.done() && rig.context->holding(width_m);
+      held += ok;
+      std::printf("; grasp part %s\n", ok ? "holds it" : (t.error.empty() ? "closed on nothing" : t.error.c_str()));
+    }
+  std::printf("%d drops: Recover found %d (the right demo %d, in view %d); the grasp part then held %d\n", trials, found,
+              right_demo, in_view, held);
+}
+
+}  // namespace
+}  // namespace servotree::nodes
