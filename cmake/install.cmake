@@ -1,8 +1,9 @@
 # `cmake --install` puts the engine (library, headers, servotreeConfig.cmake) and the command in
 # the prefix, so plugins can be built out of tree with find_package(servotree).
 include(CMakePackageConfigHelpers)
-# The robotics libraries the command links (not part of the plugin API, so not exported).
-foreach(part robot servo sim)
+# The robotics and task libraries the command links (not part of the engine plugin API, so not
+# exported; task plugins are built inside the project for now).
+foreach(part robot servo sim nodes)
   if(TARGET servotree_${part})
     get_target_property(part_type servotree_${part} TYPE)
     if(part_type STREQUAL "SHARED_LIBRARY")
