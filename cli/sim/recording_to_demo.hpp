@@ -11,8 +11,8 @@
 
 namespace servotree::cli::sim_util {
 
-/// Frames, poses, gripper commands and widths, parts, camera model; keyframes by the format's
-/// rule (servo::markKeyframes).
+/// Frames, poses, gripper commands and widths, parts, masks and servo targets, camera model;
+/// keyframes by the format's rule (servo::markKeyframes) and at the end of every expert phase.
 inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std::string& name) {
   servo::Demonstration demo;
   demo.name = name;
@@ -35,6 +35,11 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
     demo.frames.push_back(std::move(d));
   }
   servo::markKeyframes(demo);  // the format's one keyframe rule (servo/keyframes.hpp)
+  // And the expert's own waypoints (where a phase ends): a replay that skipped the end of the
+  // lift would carry the block in a straight line from the table to above the hole, through
+  // the box's wall when the block lay near it.
+  for (std::size_t i = 0; i + 1 < rec.frames.size(); ++i)
+    if (rec.frames[i].phase != rec.frames[i + 1].phase) demo.frames[i].keyframe = true;
   return demo;
 }
 

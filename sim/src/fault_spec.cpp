@@ -27,7 +27,7 @@ double parseNumber(const std::string& key, const std::string& value, const std::
 FaultSpec parseFaultSpec(const std::string& text) {
   const std::string prefix = "drop:";
   if (text.rfind(prefix, 0) != 0)
-    throw std::invalid_argument("fault '" + text + "': expected drop:p=P[,seed=N][,at=carry|grasp][,min_s=S][,max_s=S]");
+    throw std::invalid_argument("fault '" + text + "': expected drop:p=P[,seed=N][,at=carry|grasp][,min_s=S][,max_s=S][,max=N]");
   FaultSpec f;
   f.window = FaultWindow::kCarry;
   f.min_delay_s = 0.1;
@@ -50,9 +50,13 @@ FaultSpec parseFaultSpec(const std::string& text) {
       if (value == "carry") f.window = FaultWindow::kCarry;
       else if (value == "grasp") f.window = FaultWindow::kAfterGrasp;
       else throw std::invalid_argument("fault '" + text + "': at='" + value + "', expected carry or grasp");
+    } else if (key == "max") {
+      if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos)
+        throw std::invalid_argument("fault '" + text + "': max='" + value + "' is not a non-negative integer");
+      f.max_faults = std::stoi(value);
     } else if (key == "min_s") f.min_delay_s = parseNumber(key, value, text);
     else if (key == "max_s") f.max_delay_s = parseNumber(key, value, text);
-    else throw std::invalid_argument("fault '" + text + "': unknown key '" + key + "' (p, seed, at, min_s, max_s)");
+    else throw std::invalid_argument("fault '" + text + "': unknown key '" + key + "' (p, seed, at, min_s, max_s, max)");
   }
   if (!has_p) throw std::invalid_argument("fault '" + text + "': p=PROBABILITY is required");
   if (!(f.probability >= 0 && f.probability <= 1))

@@ -500,6 +500,7 @@ struct World::Impl {
 
   void updateFault(double t) {
     if (!close_cmd || fault_open || !fault_rng) return;
+    if (fault.max_faults > 0 && faults >= fault.max_faults) return;
     if (close_start_time >= 0 && t - close_start_time > 0.25 && width() > 0.004) {
       // Something is held: decide once per grasp whether the gripper lets go.
       close_start_time = -1;

@@ -105,6 +105,34 @@ TEST_P(SimClosedLoop, MovedBlockInAnotherSceneIsGraspedAndInsertedAndTightKeyfra
   }
 }
 
+// One keyframe (the hover above the block, tight threshold) with the block moved against the
+// demo and the start displaced: it converges within 2 mm / 1 degree of the true pose, or it
+// does not converge; it never reports Converged while outside.
+TEST_P(SimClosedLoop, MovedBlockNeverConvergesOutsideTheTolerance) {
+  const std::string block = GetParam();
+  const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
+  const servo::Demonstration& demo = recordDemo(block);
+  auto flow = servo::makeOpticalFlow("dis");
+  cli::sim_util::LiveSceneSpec live;
+  live.seed_offset = 600;
+  live.max_shift_m = 0.02;
+  live.max_turn_rad = 20 * M_PI / 180;
+  cli::sim_util::TrialParams params;
+  params.servo.max_threshold = params.threshold;  // a tight keyframe is not relaxed
+  const std::size_t hover = cli::sim_util::servoedKeyframes(demo, *flow).at(1);
+  int within = 0;
+  for (int t = 0; t < 3; ++t) {
+    const cli::sim_util::TrialOffset offset = cli::sim_util::trialOffset(11, t, 0.02, 10 * M_PI / 180);
+    const cli::sim_util::TrialResult r =
+        cli::sim_util::runServoTrial(scene, demo, hover, block, offset, *flow, params, live, 11, t);
+    const bool ok = cli::sim_util::trialSucceeded(r);
+    within += ok;
+    EXPECT_TRUE(ok || !r.converged) << block << " trial " << t << ": converged " << r.error_mm << " mm, "
+                                    << r.yaw_error_deg << " deg off";
+  }
+  EXPECT_GE(within, 2) << block;
+}
+
 // A drop during the carry shows in the measured gripper width and ends the replay as "dropped".
 TEST(SimPartReplay, CarryDropIsDetectedFromTheGripperWidth) {
   const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");

@@ -195,6 +195,7 @@ TEST(SimRobot, FaultTextIsParsedOrRefusedWithTheReason) {
   EXPECT_EQ(f.window, FaultWindow::kCarry);
   EXPECT_DOUBLE_EQ(f.max_delay_s, 1.0);
   EXPECT_EQ(parseFaultSpec("drop:p=1,at=grasp").window, FaultWindow::kAfterGrasp);
+  EXPECT_EQ(parseFaultSpec("drop:p=1,max=1").max_faults, 1);
   for (const char* bad : {"slip:p=1", "drop:p=2", "drop:seed=1", "drop:p=x", "drop:p=1,when=now", "drop:p=1,min_s=2,max_s=1"})
     EXPECT_THROW(parseFaultSpec(bad), std::invalid_argument) << bad;
 }

@@ -42,9 +42,10 @@ struct FaultSpec {
   double max_delay_s = 1.5;
   FaultWindow window = FaultWindow::kAfterGrasp;
   double lift_off_m = 0.01;
+  int max_faults = 0;  ///< at most this many drops per world; 0: no limit
 };
 
-/// Parses "drop:p=0.25[,seed=N][,at=carry|grasp][,min_s=S][,max_s=S]" (the command line's
+/// Parses "drop:p=0.25[,seed=N][,at=carry|grasp][,min_s=S][,max_s=S][,max=N]" (the command line's
 /// --fault): a kCarry window from 0.1 to 1.5 s unless given. Throws std::invalid_argument naming
 /// the part that is wrong.
 FaultSpec parseFaultSpec(const std::string& text);

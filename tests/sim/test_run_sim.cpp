@@ -1,0 +1,117 @@
+// `servotree run TREE --sim`: the shipped trees driving the simulated Panda, as a user runs them,
+// with a small pool recorded by `servotree record`; and the errors a user gets for bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun cli(const std::string& arguments) {
+  const std::string command = "'" + std::string(SERVOTREE_CLI) + "' " + arguments + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(SERVOTREE_BINARY_DIR) / "test_run_sim_tmp" / name;
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string tree(const std::string& name) { return (fs::path(SERVOTREE_SOURCE_DIR) / "trees" / name).string(); }
+
+// Every block of one scene; kept between tests of one run (recording takes seconds per demo).
+fs::path poolOfScene(int seed) {
+  const fs::path pool = scratch("pool_" + std::to_string(seed));
+  const CliRun r = cli("record --seeds " + std::to_string(seed) + " --objects all -j 2 --out '" + pool.string() + "'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  return pool;
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+// With the demonstrations of this very scene in the pool, FlowControl-C must sort every block.
+TEST(RunSim, SortingTreeInsertsEveryBlockWhenThePoolHoldsThisScene) {
+  for (int seed : {3, 5}) {
+    const fs::path pool = poolOfScene(seed);
+    const fs::path result = scratch("sorting_" + std::to_string(seed) + ".json");
+    const CliRun r = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --seed " + std::to_string(seed) +
+                         " --demos '" + pool.string() + "' --result '" + result.string() + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("SelectDemo: selected"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("result: "), std::string::npos) << r.output;
+    const nlohmann::json j = readJson(result);
+    EXPECT_EQ(j["tree_status"], "SUCCESS");
+    for (const char* block : {"square", "circle", "triangle"}) EXPECT_EQ(j["blocks"][block], "inserted") << seed << " " << block;
+  }
+}
+
+// One forced drop during the carry: the recovery tree recovers, selects again and still sorts.
+TEST(RunSim, RecoveryTreeRegraspsAfterAForcedDrop) {
+  const fs::path pool = poolOfScene(3);
+  const fs::path result = scratch("recovery.json");
+  const CliRun r = cli("run '" + tree("shape_sorting_recovery.xml") + "' --sim shape_sorting --seed 3 --demos '" +
+                       pool.string() + "' --fault drop:p=1,max=1 --result '" + result.string() + "'");
+  EXPECT_NE(r.output.find("dropped while carrying"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Recover:"), std::string::npos) << r.output;
+  const nlohmann::json j = readJson(result);
+  EXPECT_EQ(j["faults_fired"], 1);
+  int inserted = 0;
+  for (const char* block : {"square", "circle", "triangle"}) inserted += j["blocks"][block] == "inserted";
+  EXPECT_GE(inserted, 2) << r.output;
+}
+
+TEST(RunSim, BadInputIsExitStatusTwoWithTheReason) {
+  const CliRun no_pool = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --demos /nonexistent/pool");
+  EXPECT_EQ(no_pool.status, 2) << no_pool.output;
+  EXPECT_NE(no_pool.output.find("/nonexistent/pool"), std::string::npos) << no_pool.output;
+
+  const CliRun bad_fault = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --fault drop:p=2");
+  EXPECT_EQ(bad_fault.status, 2) << bad_fault.output;
+  EXPECT_NE(bad_fault.output.find("p must be in [0, 1]"), std::string::npos) << bad_fault.output;
+
+  const CliRun no_sim = cli("run '" + tree("shape_sorting.xml") + "' --seed 3");
+  EXPECT_EQ(no_sim.status, 2) << no_sim.output;
+
+  const CliRun unknown_scene = cli("run '" + tree("shape_sorting.xml") + "' --sim no_such_scene");
+  EXPECT_EQ(unknown_scene.status, 2) << unknown_scene.output;
+
+  // A node given an unknown distance: the node, the tree's file and line, and the name.
+  const fs::path bad_tree = scratch("bad_distance.xml");
+  std::ofstream(bad_tree) << "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+                             "  <BehaviorTree ID=\"Main\">\n"
+                             "    <SelectDemo distance=\"nearest\"/>\n"
+                             "  </BehaviorTree>\n"
+                             "</root>\n";
+  const CliRun bad_distance = cli("run '" + bad_tree.string() + "' --sim shape_sorting --demos '" + poolOfScene(3).string() + "'");
+  EXPECT_EQ(bad_distance.status, 2) << bad_distance.output;
+  EXPECT_NE(bad_distance.output.find("SelectDemo"), std::string::npos) << bad_distance.output;
+  EXPECT_NE(bad_distance.output.find("nearest"), std::string::npos) << bad_distance.output;
+}
