@@ -1,6 +1,8 @@
 // `servotree record --seeds ... --objects ...`: demonstration pools, run as a user would.
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -18,22 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using servotree::test::CliRun;
 
-CliRun run(const std::string& arguments) {
-  const std::string command = "'" + std::string(SERVOTREE_CLI) + "' " + arguments + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& arguments, const std::string& env = "") { return servotree::test::runCli(arguments, env); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(SERVOTREE_BINARY_DIR) / "test_record_pool_tmp" / name;

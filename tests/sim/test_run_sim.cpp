@@ -2,6 +2,8 @@
 // with a small pool recorded by `servotree record`; and the errors a user gets for bad input.
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -17,22 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using servotree::test::CliRun;
 
-CliRun cli(const std::string& arguments) {
-  const std::string command = "'" + std::string(SERVOTREE_CLI) + "' " + arguments + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun cli(const std::string& arguments, const std::string& env = "") { return servotree::test::runCli(arguments, env); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(SERVOTREE_BINARY_DIR) / "test_run_sim_tmp" / name;

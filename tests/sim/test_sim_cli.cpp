@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -13,22 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using servotree::test::CliRun;
 
-CliRun run(const std::string& arguments, const std::string& env = "") {
-  const std::string command = env + (env.empty() ? "" : " ") + "'" + SERVOTREE_CLI + "' " + arguments + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& arguments, const std::string& env = "") { return servotree::test::runCli(arguments, env); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(SERVOTREE_BINARY_DIR) / "test_sim_cli_tmp" / name;
