@@ -121,6 +121,15 @@ int runTree(const std::vector<std::string>& args) {
   bt::NodeStatus status = bt::NodeStatus::IDLE;
   try {
     if (!trace_file.empty()) trace = std::make_unique<bt::TraceFileLogger>(tree, trace_file);
+    if (trace && episode) {
+      // The task nodes' steps (a selection's every candidate and score, servo results) go into
+      // the trace beside the status changes.
+      nodes::TaskContext& context = *episode->context();
+      context.report = [print = context.report, logger = trace.get()](const nodes::StepEvent& e) {
+        if (print) print(e);
+        if (!e.json.empty()) logger->writeEvent(e.json);
+      };
+    }
     if (log) console = std::make_unique<bt::ConsoleLogger>(tree, std::cerr);
     if (stats) statistics = std::make_unique<bt::StatisticsObserver>(tree);
     if (episode) {

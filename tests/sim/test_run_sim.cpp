@@ -104,3 +104,31 @@ TEST(RunSim, BadInputIsExitStatusTwoWithTheReason) {
   EXPECT_NE(bad_distance.output.find("SelectDemo"), std::string::npos) << bad_distance.output;
   EXPECT_NE(bad_distance.output.find("nearest"), std::string::npos) << bad_distance.output;
 }
+
+// With --trace, the task nodes' steps sit beside the status changes: every selection lists
+// every candidate with its score.
+TEST(RunSim, TraceHoldsEverySelectionsCandidatesAndScores) {
+  const fs::path pool = poolOfScene(3);
+  const fs::path trace = scratch("sorting_3.jsonl");
+  const CliRun r = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --seed 3 --quiet --demos '" +
+                       pool.string() + "' --trace '" + trace.string() + "'");
+  ASSERT_NE(r.status, 2) << r.output;
+  std::ifstream in(trace);
+  std::string line;
+  int selections = 0, status_changes = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json e = nlohmann::json::parse(line);
+    ASSERT_TRUE(e.contains("t_us")) << line;
+    if (e.contains("status")) ++status_changes;
+    if (e.value("kind", "") != "select") continue;
+    ++selections;
+    ASSERT_TRUE(e["candidates"].is_array()) << line;
+    EXPECT_EQ(e["candidates"].size(), 3u) << line;
+    for (const nlohmann::json& c : e["candidates"]) {
+      EXPECT_TRUE(c.contains("name")) << line;
+      EXPECT_TRUE(c.contains("score")) << line;
+    }
+  }
+  EXPECT_GE(selections, 1);
+  EXPECT_GT(status_changes, 10);
+}

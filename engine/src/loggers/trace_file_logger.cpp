@@ -32,4 +32,11 @@ TraceFileLogger::~TraceFileLogger() { flush(); }
 
 void TraceFileLogger::flush() { out_.flush(); }
 
+void TraceFileLogger::writeEvent(const std::string& json_object) {
+  if (json_object.size() < 2 || json_object.front() != '{' || json_object.back() != '}')
+    throw RuntimeError("trace event is not a JSON object: " + json_object.substr(0, 80));
+  const auto t_us = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start_).count();
+  out_ << "{\"t_us\":" << t_us << (json_object.size() > 2 ? "," : "") << json_object.substr(1) << "\n";
+}
+
 }  // namespace servotree::bt

@@ -19,6 +19,9 @@ class TraceFileLogger {
   ~TraceFileLogger();
   /// Pushes buffered lines to the file.
   void flush();
+  /// Adds one line that is not a status change: `json_object` ("{...}", e.g. a task node's step
+  /// with its per-candidate scores) with "t_us" put first, in the same time base.
+  void writeEvent(const std::string& json_object);
 
  private:
   std::ofstream out_;
