@@ -19,19 +19,7 @@ bt::PortsList SelectDemo::providedPorts() {
 }
 
 bt::NodeStatus SelectDemo::tick() {
-  RankingRequest request;
-  request.distance = input<std::string>("distance");
-  request.weights = input<std::string>("weights");
-  request.objects = splitList(input<std::string>("objects"));
-  request.part = input<std::string>("part");
-  request.names = splitList(input<std::string>("demos"));
-  const double max_score = input<double>("max_score");
-  if (std::isnan(max_score)) invalid("max_score is not a number");
-  try {
-    ranker_.prepare(context(), request);
-  } catch (const std::exception& e) {
-    invalid(e.what());
-  }
+  const double max_score = prepareRanking();
 
   TaskContext& ctx = context();
   const servo::Observation live = toServoObservation(arm().observe());

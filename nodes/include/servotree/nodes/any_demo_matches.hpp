@@ -9,9 +9,9 @@ namespace servotree::nodes {
 
 /// SUCCESS when some candidate scores below `max_score`. Does not count as a selection (the
 /// random distance's draw is not advanced). Reports a "check" step with every score.
-class AnyDemoMatches : public TaskNode<bt::ConditionNode> {
+class AnyDemoMatches : public RankingNode<bt::ConditionNode> {
  public:
-  using TaskNode::TaskNode;
+  using RankingNode::RankingNode;
   static bt::PortsList providedPorts();
   static constexpr const char* kDescription =
       "SUCCESS when some demonstration's first frame of `part` fits the live view (any block left to do).";
@@ -21,9 +21,6 @@ class AnyDemoMatches : public TaskNode<bt::ConditionNode> {
 
  protected:
   bt::NodeStatus tick() override;
-
- private:
-  PoolRanker ranker_;
 };
 
 }  // namespace servotree::nodes

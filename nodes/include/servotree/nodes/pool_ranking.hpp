@@ -5,6 +5,7 @@
 // StepEvent.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -61,5 +62,35 @@ JsonObject rankingJson(const servo::Ranking& ranking, const servo::DemoSet& pool
 
 /// "square_3 (reprojection 21.4; next circle_1 58.0)"; the best candidate and the runner-up.
 std::string rankingSummary(const servo::Ranking& ranking, servo::DistanceKind distance);
+
+/// A task node that ranks the pool (SelectDemo, AnyDemoMatches): its ranking ports read,
+/// checked and prepared in one place.
+template <typename Base>
+class RankingNode : public TaskNode<Base> {
+ public:
+  using TaskNode<Base>::TaskNode;
+
+ protected:
+  /// Reads the ranking ports (rankingPorts) and `max_score`, prepares ranker_ for them and
+  /// returns max_score; invalid configuration throws naming the node.
+  double prepareRanking() {
+    RankingRequest request;
+    request.distance = this->template input<std::string>("distance");
+    request.weights = this->template input<std::string>("weights");
+    request.objects = splitList(this->template input<std::string>("objects"));
+    request.part = this->template input<std::string>("part");
+    request.names = splitList(this->template input<std::string>("demos"));
+    const double max_score = this->template input<double>("max_score");
+    if (std::isnan(max_score)) this->invalid("max_score is not a number");
+    try {
+      ranker_.prepare(this->context(), request);
+    } catch (const std::exception& e) {
+      this->invalid(e.what());
+    }
+    return max_score;
+  }
+
+  PoolRanker ranker_;
+};
 
 }  // namespace servotree::nodes

@@ -13,18 +13,15 @@ namespace servotree::nodes {
 /// candidate's score. Each tick is one selection: it advances TaskContext::selections, the
 /// random distance's draw. Invalid ports (unknown distance, missing weight file, a filter the
 /// pool cannot satisfy, an empty pool) throw bt::RuntimeError naming the node.
-class SelectDemo : public TaskNode<bt::SyncActionNode> {
+class SelectDemo : public RankingNode<bt::SyncActionNode> {
  public:
-  using TaskNode::TaskNode;
+  using RankingNode::RankingNode;
   static bt::PortsList providedPorts();
   static constexpr const char* kDescription =
       "Observes once and picks the demonstration whose first frame of `part` best fits the live view.";
 
  protected:
   bt::NodeStatus tick() override;
-
- private:
-  PoolRanker ranker_;
 };
 
 }  // namespace servotree::nodes
