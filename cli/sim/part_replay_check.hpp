@@ -56,8 +56,8 @@ struct PartReplayParams {
   std::vector<Eigen::Isometry3d> demo_block_poses;
 };
 
-inline bool holding(const robot::Observation& o, const PartReplayParams& p) {
-  return o.gripper_width_m > p.held_min_m && o.gripper_width_m < p.held_max_m;
+inline bool holding(double gripper_width_m, const PartReplayParams& p) {
+  return gripper_width_m > p.held_min_m && gripper_width_m < p.held_max_m;
 }
 
 inline PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo,
@@ -90,9 +90,10 @@ inline PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const se
       // The convergence was decided on the observation taken before this tick's period.
       if (tracker.converged().size() > converged_before) block_at_convergence.push_back(T_block_before);
       if (tick.done() || tick.failed()) break;
-      // A carried block that leaves the fingers shows in the width, as on a real gripper.
+      // A carried block that leaves the fingers shows in the width, as on a real gripper. The
+      // width is what the robot's observation reports; read here without rendering a frame.
       if (carrying && tick.action.kind != servo::TrackerActionKind::SetGripper && world.gripperClosedCommand() &&
-          !holding(robot.observe(), params)) {
+          !holding(world.gripperWidth(), params)) {
         driver.halt();
         r.dropped = true;
         tick.error = "the block was lost while carrying (gripper width " +
@@ -123,7 +124,7 @@ inline PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const se
       break;
     }
     if (part == "grasp") {
-      r.grasped = holding(robot.observe(), params);
+      r.grasped = holding(world.gripperWidth(), params);
       carrying = r.grasped;
       if (!r.grasped) {
         r.failed_part = part;

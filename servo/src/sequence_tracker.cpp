@@ -170,14 +170,7 @@ TrackerAction SequenceTracker::stepItem(const Observation& live) {
     case PlanItem::Kind::Replay: {
       // The waypoint is commanded whole (the robot moves there in a straight line at its own
       // speed limit) and again only once the arm is at rest short of it.
-      if (!live.arm_at_rest && commands_ > 0) {
-        if (item_ticks_ > params_.wait_for_rest_limit)
-          return fail(a, "demo '" + demo_->name + "' frame " + std::to_string(item.frame) +
-                             ": the arm did not come to rest in " + std::to_string(params_.wait_for_rest_limit) + " ticks");
-        a.kind = TrackerActionKind::Wait;
-        a.reason = "arm moving";
-        return a;
-      }
+      if (!live.arm_at_rest && commands_ > 0) return waitForRest(item, a);
       const Eigen::Isometry3d goal = replayGoal(item.frame);
       const Eigen::Isometry3d delta = live.T_base_tcp.inverse() * goal;
       if (delta.translation().norm() <= params_.replay_tolerance_m &&
@@ -226,15 +219,17 @@ TrackerAction SequenceTracker::stepGripper(const PlanItem& item, const Observati
   return a;
 }
 
+TrackerAction SequenceTracker::waitForRest(const PlanItem& item, TrackerAction a) {
+  if (item_ticks_ > params_.wait_for_rest_limit)
+    return fail(a, "demo '" + demo_->name + "' frame " + std::to_string(item.frame) + ": the arm did not come to rest in " +
+                       std::to_string(params_.wait_for_rest_limit) + " ticks");
+  a.kind = TrackerActionKind::Wait;
+  a.reason = "arm moving";
+  return a;
+}
+
 TrackerAction SequenceTracker::stepServo(const PlanItem& item, const Observation& live, TrackerAction a) {
-  if (!live.arm_at_rest) {
-    if (item_ticks_ > params_.wait_for_rest_limit)
-      return fail(a, "demo '" + demo_->name + "' frame " + std::to_string(item.frame) + ": the arm did not come to rest in " +
-                         std::to_string(params_.wait_for_rest_limit) + " ticks");
-    a.kind = TrackerActionKind::Wait;
-    a.reason = "arm moving";
-    return a;
-  }
+  if (!live.arm_at_rest) return waitForRest(item, a);
   if (!servo_) {
     ServoParams servo_params = params_.servo;
     if (item.threshold <= params_.no_relaxation_at_or_below + 1e-12) servo_params.max_threshold = item.threshold;

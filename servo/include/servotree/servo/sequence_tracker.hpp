@@ -125,6 +125,8 @@ class SequenceTracker {
   TrackerAction stepItem(const Observation& live);
   TrackerAction stepServo(const PlanItem& item, const Observation& live, TrackerAction a);
   TrackerAction stepGripper(const PlanItem& item, const Observation& live, TrackerAction a);
+  // Wait while the arm still executes the last goal; Failed after wait_for_rest_limit ticks.
+  TrackerAction waitForRest(const PlanItem& item, TrackerAction a);
   Eigen::Isometry3d replayGoal(std::size_t frame) const;
   void advance();
   TrackerAction fail(TrackerAction a, const std::string& reason);
