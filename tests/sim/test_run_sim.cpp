@@ -31,9 +31,11 @@ fs::path scratch(const std::string& name) {
 
 std::string tree(const std::string& name) { return (fs::path(SERVOTREE_SOURCE_DIR) / "trees" / name).string(); }
 
-// Every block of one scene; kept between tests of one run (recording takes seconds per demo).
+// Every block of one scene, in a folder of the calling test's own (CTest may run the tests at
+// once, and a pool being recorded is locked); kept between runs, so a rerun records nothing.
 fs::path poolOfScene(int seed) {
-  const fs::path pool = scratch("pool_" + std::to_string(seed));
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path pool = scratch(test + "_pool_" + std::to_string(seed));
   const CliRun r = cli("record --seeds " + std::to_string(seed) + " --objects all -j 2 --out '" + pool.string() + "'");
   EXPECT_EQ(r.status, 0) << r.output;
   return pool;
