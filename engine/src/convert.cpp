@@ -16,7 +16,7 @@ std::string_view trim(std::string_view text) {
 }
 
 [[noreturn]] void fail(std::string_view text, const char* type, const char* why) {
-  throw RuntimeError("cannot convert '" + std::string(text) + "' to " + type + ": " + why);
+  throw RuntimeError("cannot convert '" + quoteForMessage(text) + "' to " + type + ": " + why);
 }
 
 template <typename T>

@@ -3,9 +3,13 @@
 
 namespace servotree::bt {
 namespace {
+// A hostile tree can have a name of megabytes: a message is cut at limits::kMaxMessageBytes
+// whatever it quotes; the places that quote input cut it shorter (limits::kMaxQuotedBytes).
+using limits::kMaxMessageBytes;
+
 std::string locate(const std::string& file, int line, const std::string& message) {
-  if (line > 0) return file + ":" + std::to_string(line) + ": " + message;
-  return file + ": " + message;
+  if (line > 0) return quoteForMessage(file + ":" + std::to_string(line) + ": " + message, kMaxMessageBytes);
+  return quoteForMessage(file + ": " + message, kMaxMessageBytes);
 }
 }  // namespace
 
@@ -16,7 +20,8 @@ TreeLoadError::TreeLoadError(std::string file, int line, std::string message)
       message_(std::move(message)) {}
 
 ScriptError::ScriptError(std::string script, std::size_t position, std::string problem)
-    : std::runtime_error("script '" + script + "': at " + std::to_string(position) + ": " + problem),
+    : std::runtime_error("script '" + excerptAround(script, position) + "': at " + std::to_string(position) + ": " +
+                         toValidUtf8(problem)),
       script_(std::move(script)),
       position_(position),
       problem_(std::move(problem)) {}

@@ -1,10 +1,22 @@
+// JSON string literals for the trace and the blackboard printer. Values come from tree files
+// and nodes and may hold any bytes; every line written must still parse as JSON, so invalid
+// UTF-8 becomes U+FFFD and control characters are escaped.
 #include "json_text.hpp"
 
 #include <cstdio>
 
+#include "servotree/bt/errors.hpp"
+
 namespace servotree::bt::detail {
 
-std::string jsonQuote(std::string_view text) {
+std::string jsonQuote(std::string_view raw) {
+  // The common case (already valid) costs one scan; only broken text is copied to repair it.
+  std::string repaired;
+  std::string_view text = raw;
+  if (validUtf8Prefix(raw) != raw.size()) {
+    repaired = toValidUtf8(raw);
+    text = repaired;
+  }
   std::string out;
   out.reserve(text.size() + 2);
   out += '"';

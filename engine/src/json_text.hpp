@@ -6,7 +6,7 @@
 
 namespace servotree::bt::detail {
 
-/// `text` as a JSON string literal, quotes included.
+/// `text` as a JSON string literal, quotes included; invalid UTF-8 becomes U+FFFD.
 std::string jsonQuote(std::string_view text);
 
 }  // namespace servotree::bt::detail

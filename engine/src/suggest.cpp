@@ -27,6 +27,10 @@ std::vector<std::string> closestNames(std::string_view word, const std::vector<s
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& name : candidates) {
+    // Names whose lengths differ by more than the limit cannot be close; skipping them keeps
+    // a hostile megabyte-long name from costing an edit distance against every candidate.
+    const std::size_t gap = word.size() > name.size() ? word.size() - name.size() : name.size() - word.size();
+    if (gap > limit) continue;
     const std::size_t d = editDistance(word, name);
     if (d <= limit) scored.emplace_back(d, name);
   }

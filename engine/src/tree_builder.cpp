@@ -4,8 +4,10 @@
 #include "tree_builder.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <set>
 
+#include "servotree/bt/limits.hpp"
 #include "servotree/bt/subtree_node.hpp"
 #include "suggest.hpp"
 #include "xml_loader.hpp"
@@ -40,20 +42,28 @@ class TreeBuilder {
       : registry_(registry), factory_(factory), tree_(tree) {}
 
   /// Instantiates `definition` under `blackboard`; returns the root node of the instance.
+  /// `depth` is the level of the instance's root below the tree's root (1 for the main tree).
   TreeNode* instantiate(const TreeDefinition& definition, Blackboard::Ptr blackboard, const std::string& instance_path,
-                        std::vector<std::string>& call_stack) {
+                        std::vector<std::string>& call_stack, int depth) {
     const std::size_t index = tree_.addSubtree({definition.id, instance_path, blackboard, {}});
     const XMLElement& root = *definition.element->FirstChildElement();
     const char* root_name = root.Attribute("name");
     const std::string name = root_name ? root_name : nodeIdOf(root, definition.file);
-    return buildNode(root, definition, index, instance_path.empty() ? name : instance_path + "/" + name, call_stack);
+    return buildNode(root, definition, index, instance_path.empty() ? name : instance_path + "/" + name, call_stack,
+                     depth);
   }
 
  private:
   /// Builds the node of `element` (and its children) at `path`, unique within the tree.
   TreeNode* buildNode(const XMLElement& element, const TreeDefinition& definition, std::size_t subtree_index,
-                      std::string path, std::vector<std::string>& call_stack) {
+                      std::string path, std::vector<std::string>& call_stack, int depth) {
     const Location where{definition.file, element.GetLineNum()};
+    // Building (and later ticking) recurses once per level: a chain of thousands of nested
+    // SubTrees would overflow the stack.
+    if (depth > limits::kMaxTreeDepth)
+      fail(where, "the tree is more than " + std::to_string(limits::kMaxTreeDepth) +
+                      " levels deep here, counting the levels inside SubTrees (SubTree chain: " + describeChain(call_stack) +
+                      ")");
     const std::string id = nodeIdOf(element, definition.file);
     Blackboard::Ptr blackboard = tree_.subtrees()[subtree_index].blackboard;
 
@@ -72,10 +82,12 @@ class TreeBuilder {
     const char* name_attr = element.Attribute("name");
     const std::string name = name_attr ? name_attr : id;
     config.path = std::move(path);
+    chargeText(where, name.size() + config.path.size());
 
     const bool is_subtree = id == "SubTree";
     for (auto* attr = element.FirstAttribute(); attr; attr = attr->Next()) {
       const std::string key = attr->Name();
+      chargeText(where, std::strlen(attr->Value()));
       if (key == "name" || key == "ID") continue;
       if (!key.empty() && key.front() == '_') {
         if (readConditionAttribute(config, key, attr->Value())) continue;
@@ -92,6 +104,7 @@ class TreeBuilder {
                         "; its ports are: " + detail::joinNames(names));
       }
       addPortValue(config, key, port->second, attr->Value(), where);
+      checkLiteral(config, key, port->second, attr->Value(), where, name, id);
     }
     if (!is_subtree) {
       for (const auto& [port_name, info] : manifest.ports) {
@@ -120,7 +133,7 @@ class TreeBuilder {
     tree_.subtreeAt(subtree_index).nodes.push_back(std::move(node));
 
     if (is_subtree) {
-      buildSubtree(element, *static_cast<SubTreeNode*>(raw), blackboard, where, call_stack);
+      buildSubtree(element, *static_cast<SubTreeNode*>(raw), blackboard, where, call_stack, depth);
       return raw;
     }
     if (!element.FirstChildElement()) {
@@ -141,7 +154,7 @@ class TreeBuilder {
       if (std::find(sibling_names.begin(), sibling_names.end(), child_name) != sibling_names.end())
         child_path += "::" + std::to_string(next_uid_);
       sibling_names.push_back(child_name);
-      TreeNode* child_node = buildNode(*child, definition, subtree_index, std::move(child_path), call_stack);
+      TreeNode* child_node = buildNode(*child, definition, subtree_index, std::move(child_path), call_stack, depth + 1);
       if (control) control->addChild(child_node);
       else decorator->setChild(child_node);
     }
@@ -149,7 +162,7 @@ class TreeBuilder {
   }
 
   void buildSubtree(const XMLElement& element, SubTreeNode& node, const Blackboard::Ptr& parent_blackboard,
-                    const Location& where, std::vector<std::string>& call_stack) {
+                    const Location& where, std::vector<std::string>& call_stack, int depth) {
     const std::string subtree_id = element.Attribute("ID");
     auto definition = registry_.trees.find(subtree_id);
     if (definition == registry_.trees.end()) {
@@ -160,9 +173,7 @@ class TreeBuilder {
     }
     for (const auto& caller : call_stack) {
       if (caller == subtree_id) {
-        std::string cycle;
-        for (const auto& id : call_stack) cycle += id + " -> ";
-        fail(where, "recursive SubTree: " + cycle + subtree_id);
+        fail(where, "recursive SubTree: " + describeChain(call_stack) + " -> " + subtree_id);
       }
     }
     node.setSubtreeId(subtree_id);
@@ -190,7 +201,7 @@ class TreeBuilder {
       }
     }
     call_stack.push_back(subtree_id);
-    TreeNode* child = instantiate(*definition->second, blackboard, node.fullPath(), call_stack);
+    TreeNode* child = instantiate(*definition->second, blackboard, node.fullPath(), call_stack, depth + 1);
     call_stack.pop_back();
     node.setChild(child);
   }
@@ -226,6 +237,24 @@ class TreeBuilder {
                       "' is used elsewhere with type " + existing->info.typeName());
     }
     if (!existing) config.blackboard->createEntry(key, info);
+  }
+
+  /// A literal given to a typed input port must convert to the port's type, so that a bad
+  /// value is found when the tree is loaded (and by `validate`), not at the first tick.
+  /// Values from the blackboard ("{key}") are checked when they are read.
+  static void checkLiteral(const NodeConfig& config, const std::string& port, const PortInfo& info,
+                           const std::string& value, const Location& where, const std::string& name,
+                           const std::string& id) {
+    if (info.direction() == PortDirection::OUTPUT || !info.isStronglyTyped() || !info.converter()) return;
+    if (blackboardKeyOf(value, port)) return;
+    // Enum ports read the names registered with registerScriptingEnum().
+    if (config.enums && config.enums->count(value)) return;
+    try {
+      info.parseString(value);
+    } catch (const std::exception& e) {
+      fail(where, "node '" + quoteForMessage(name, 60) + "' (" + id + ") in tree '" + config.tree_id + "', port '" + port +
+                      "' (" + info.typeName() + "): " + e.what());
+    }
   }
 
   static bool readConditionAttribute(NodeConfig& config, const std::string& key, const char* value) {
@@ -264,14 +293,39 @@ class TreeBuilder {
   }
 
   std::uint16_t nextUid(const Location& where) {
-    if (next_uid_ == 0xFFFF) fail(where, "the tree has more than 65534 nodes");
+    if (next_uid_ > limits::kMaxTreeNodes)
+      fail(where, "the tree has more than " + std::to_string(limits::kMaxTreeNodes) + " nodes");
     return next_uid_++;
+  }
+
+  /// Counts `bytes` of text a node instance keeps against limits::kMaxTreeTextBytes.
+  void chargeText(const Location& where, std::size_t bytes) {
+    text_bytes_ += bytes;
+    if (text_bytes_ > limits::kMaxTreeTextBytes)
+      fail(where, "the tree would keep more than " + std::to_string(limits::kMaxTreeTextBytes >> 20) +
+                      " MiB of names, paths and port values (SubTrees used many times copy theirs each time)");
+  }
+
+  /// "A -> B -> C", or its two ends when the chain is long.
+  static std::string describeChain(const std::vector<std::string>& chain) {
+    constexpr std::size_t kShown = 3;
+    std::string text;
+    for (std::size_t i = 0; i < chain.size(); ++i) {
+      if (chain.size() > 2 * kShown && i == kShown) {
+        text += " -> ... (" + std::to_string(chain.size() - 2 * kShown) + " more)";
+        i = chain.size() - kShown - 1;
+        continue;
+      }
+      text += (i ? " -> " : "") + quoteForMessage(chain[i], 40);
+    }
+    return text;
   }
 
   const TreeRegistry& registry_;
   const BehaviorTreeFactory& factory_;
   Tree& tree_;
   std::uint16_t next_uid_ = 1;
+  std::size_t text_bytes_ = 0;
 };
 
 }  // namespace
@@ -289,7 +343,7 @@ Tree buildTree(const TreeRegistry& registry, const BehaviorTreeFactory& factory,
   tree.setSourceFile(definition->second->file);
   TreeBuilder builder(registry, factory, tree);
   std::vector<std::string> call_stack{tree_id};
-  builder.instantiate(*definition->second, blackboard ? blackboard : Blackboard::create(), "", call_stack);
+  builder.instantiate(*definition->second, blackboard ? blackboard : Blackboard::create(), "", call_stack, 1);
   return tree;
 }
 

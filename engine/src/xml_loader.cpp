@@ -2,10 +2,11 @@
 // element it is about; tinyxml2 keeps the real line numbers of the user's file.
 #include "xml_loader.hpp"
 
+#include <cstring>
 #include <fstream>
 #include <set>
-#include <sstream>
 
+#include "servotree/bt/limits.hpp"
 #include "suggest.hpp"
 #include "xml_tag_scanner.hpp"
 
@@ -137,9 +138,42 @@ void readTreeNodesModel(const XMLElement& model, const std::string& file, TreeRe
   }
 }
 
+/// What one document load carries through its includes: the chain of files being read (to
+/// find cycles) and every file read so far (each is read once however often it is included,
+/// so that files including the next one twice cost one read each, not 2^n).
+struct IncludeState {
+  std::vector<std::string> stack;
+  std::set<std::string> loaded;
+};
+
+/// Refuses attribute values and texts over limits::kMaxLiteralBytes, at their element.
+void checkLiteralSizes(const XMLElement& element, const std::string& file) {
+  constexpr std::size_t limit = limits::kMaxLiteralBytes;
+  for (auto* attr = element.FirstAttribute(); attr; attr = attr->Next()) {
+    const std::size_t size = std::strlen(attr->Value());
+    if (size > limit)
+      throw TreeLoadError(file, attr->GetLineNum(),
+                          "attribute '" + quoteForMessage(attr->Name()) + "' of <" + quoteForMessage(element.Name()) +
+                              "> is " + std::to_string(size) + " bytes long; a value may have at most " +
+                              std::to_string(limit) + " bytes (1 MiB)");
+  }
+  for (auto* child = element.FirstChild(); child; child = child->NextSibling()) {
+    if (const XMLElement* child_element = child->ToElement()) {
+      checkLiteralSizes(*child_element, file);
+    } else if (child->ToText() && std::strlen(child->Value()) > limit) {
+      throw TreeLoadError(file, child->GetLineNum(),
+                          "the text in <" + quoteForMessage(element.Name()) + "> is " +
+                              std::to_string(std::strlen(child->Value())) + " bytes long; a value may have at most " +
+                              std::to_string(limit) + " bytes (1 MiB)");
+    }
+  }
+}
+
 DocumentSummary loadWithStack(TreeRegistry& registry, const BehaviorTreeFactory& factory, const std::string& text,
-                              const std::string& file, const std::filesystem::path& base_dir,
-                              std::vector<std::string>& include_stack) {
+                              const std::string& file, const std::filesystem::path& base_dir, IncludeState& includes) {
+  if (text.size() > limits::kMaxDocumentBytes)
+    throw TreeLoadError(file, 0, "the document is " + std::to_string(text.size()) + " bytes; a tree document may have at most " +
+                                     std::to_string(limits::kMaxDocumentBytes) + " bytes (16 MiB)");
   auto doc = std::make_shared<tinyxml2::XMLDocument>();
   doc->Parse(text.data(), text.size());
   if (doc->Error()) {
@@ -158,8 +192,9 @@ DocumentSummary loadWithStack(TreeRegistry& registry, const BehaviorTreeFactory&
   if (!root) throw TreeLoadError(file, 0, "malformed XML: no root element");
   if (std::string(root->Name()) != "root")
     throw TreeLoadError(file, root->GetLineNum(), "the outermost element must be <root>, not <" + std::string(root->Name()) + ">");
+  checkLiteralSizes(*root, file);
   if (const char* format = root->Attribute("BTCPP_format"); format && std::string(format) != "4")
-    throw TreeLoadError(file, root->GetLineNum(), "BTCPP_format=\"" + std::string(format) + "\" is not supported; servotree reads format 4");
+    throw TreeLoadError(file, root->GetLineNum(), "BTCPP_format=\"" + quoteForMessage(format) + "\" is not supported; servotree reads format 4");
 
   DocumentSummary summary{file, root->GetLineNum(), {}, {}};
   std::vector<const XMLElement*> new_trees;
@@ -176,12 +211,18 @@ DocumentSummary loadWithStack(TreeRegistry& registry, const BehaviorTreeFactory&
       const std::string label = resolved.string();
       std::error_code ignored;
       const std::string identity = std::filesystem::weakly_canonical(resolved, ignored).string();
-      for (const auto& open : include_stack)
-        if (open == identity) throw TreeLoadError(file, line, "<include path=\"" + std::string(path) + "\"> includes itself (include cycle)");
+      for (const auto& open : includes.stack)
+        if (open == identity)
+          throw TreeLoadError(file, line, "<include path=\"" + quoteForMessage(path) + "\"> includes itself (include cycle)");
+      if (!includes.loaded.insert(identity).second) continue;  // its trees are registered already
+      if (includes.stack.size() >= std::size_t(limits::kMaxIncludeDepth))
+        throw TreeLoadError(file, line, "<include path=\"" + quoteForMessage(path) + "\"> is nested more than " +
+                                            std::to_string(limits::kMaxIncludeDepth) + " includes deep (from " +
+                                            quoteForMessage(includes.stack.front()) + ")");
       const std::string included = readFile(resolved, file, line);
-      include_stack.push_back(identity);
-      loadWithStack(registry, factory, included, label, resolved.parent_path(), include_stack);
-      include_stack.pop_back();
+      includes.stack.push_back(identity);
+      loadWithStack(registry, factory, included, label, resolved.parent_path(), includes);
+      includes.stack.pop_back();
     } else if (tag == "BehaviorTree") {
       const char* id = child->Attribute("ID");
       if (!id || !*id) throw TreeLoadError(file, line, "<BehaviorTree> needs an ID attribute");
@@ -232,24 +273,51 @@ std::string nodeIdOf(const XMLElement& element, const std::string& file) {
 }
 
 std::string readFile(const std::filesystem::path& path, const std::string& included_from, int line) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) {
-    if (!included_from.empty())
-      throw TreeLoadError(included_from, line, "cannot open included file '" + path.string() + "'");
-    throw TreeLoadError(path.string(), 0, "cannot open file");
+  // An included file's problem is reported at the <include> that names it.
+  const std::string name = quoteForMessage(path.string());
+  auto refuse = [&](const std::string& problem) -> TreeLoadError {
+    if (!included_from.empty()) return TreeLoadError(included_from, line, "included file '" + name + "' " + problem);
+    return TreeLoadError(path.string(), 0, problem);
+  };
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    if (!included_from.empty()) throw TreeLoadError(included_from, line, "cannot open included file '" + name + "': no such file");
+    throw TreeLoadError(path.string(), 0, "cannot open file: no such file");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // A device (/dev/zero), a pipe or a directory never ends or is not a document.
+  if (!std::filesystem::is_regular_file(status))
+    throw refuse("is not a regular file (a tree file cannot be a directory, device or pipe)");
+  constexpr std::size_t limit = limits::kMaxDocumentBytes;
+  const auto too_large = [&](std::uintmax_t size) {
+    return refuse("is " + std::to_string(size) + " bytes; a tree file may have at most " + std::to_string(limit) +
+                  " bytes (16 MiB)");
+  };
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > limit) throw too_large(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw refuse("cannot be opened");
+  // Read what was measured and look for more: the file may have grown since.
+  std::string text(error ? 0 : static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  char more[4096];
+  while (in.read(more, sizeof(more)) || in.gcount() > 0) {
+    text.append(more, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limit) throw too_large(text.size());
+  }
+  return text;
 }
 
 DocumentSummary loadDocument(TreeRegistry& registry, const BehaviorTreeFactory& factory, const std::string& text,
                              const std::string& file, const std::filesystem::path& base_dir) {
   std::error_code ignored;
-  std::vector<std::string> include_stack{std::filesystem::weakly_canonical(file, ignored).string()};
+  IncludeState includes;
+  includes.stack.push_back(std::filesystem::weakly_canonical(file, ignored).string());
+  includes.loaded.insert(includes.stack.front());
   // Register atomically: a document that fails leaves the registry as it was.
   TreeRegistry staged = registry;
-  DocumentSummary summary = loadWithStack(staged, factory, text, file, base_dir, include_stack);
+  DocumentSummary summary = loadWithStack(staged, factory, text, file, base_dir, includes);
   registry = std::move(staged);
   return summary;
 }

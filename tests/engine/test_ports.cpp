@@ -100,15 +100,17 @@ TEST(Ports, BlackboardReferencesAreFollowed) {
   EXPECT_EQ(tree.rootBlackboard()->get<int>("out"), 10);
 }
 
-TEST(Ports, BadLiteralErrorNamesNodePortTreeAndLine) {
+// As in BehaviorTree.CPP, a literal that cannot become the port's type fails when the tree is
+// built (so `servotree validate` finds it), not at the first tick.
+TEST(Ports, BadLiteralIsALoadErrorNamingNodePortTreeAndLine) {
   BehaviorTreeFactory factory;
-  auto tree = makeTree(factory, "<ReadPorts name=\"reader\" count=\"three\"/>");
   try {
-    tree.tickWhileRunning();
+    makeTree(factory, "<ReadPorts name=\"reader\" count=\"three\"/>");
     FAIL() << "expected an error";
-  } catch (const RuntimeError& e) {
+  } catch (const TreeLoadError& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("<string>:2: node 'reader' (ReadPorts) in tree 'Ports', port 'count': cannot convert 'three' to int"),
+    EXPECT_NE(message.find("<string>:2: node 'reader' (ReadPorts) in tree 'Ports', port 'count' (int): cannot convert "
+                           "'three' to int"),
               std::string::npos)
         << message;
   }

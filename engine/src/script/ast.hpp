@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "servotree/bt/any.hpp"
+#include "servotree/bt/limits.hpp"
 
 namespace servotree::bt::script {
 
 /// Deepest expression tree (and deepest parenthesis nesting) a script may have.
-inline constexpr std::size_t kMaxDepth = 256;
+inline constexpr std::size_t kMaxDepth = limits::kMaxScriptNesting;
 
 enum class NodeKind : std::uint8_t {
   Literal,     // value

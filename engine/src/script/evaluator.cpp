@@ -5,8 +5,13 @@
 //    so "x := 1 + 2" stores 3.0); bitwise operands must be whole numbers;
 //  - comparisons, '&&', '||' and '!' yield bools; '&&'/'||' take 0/1 operands only and
 //    evaluate both sides (no short circuit), chained comparisons stop at the first false;
+//  - a string that is all a decimal number ("3", " 2.5 ", as literals given to SubTree ports
+//    arrive) takes part in arithmetic, bitwise and logic operators as that number; '+' between
+//    two strings still joins them; integer text beyond 2^53 is an error (a double would round it);
 //  - '==' between reals allows the float epsilon; a string compared with a number is read as
-//    a number ('true'/'false' and enum names included);
+//    a number ('true'/'false' and enum names included); two strings that are both numbers
+//    compare as numbers;
+//  - 'x op= n' on an entry holding numeric text computes with the number and stores text;
 //  - writing an existing entry keeps its type: numbers are converted if they fit, text is read
 //    as a number for a number entry, strings stay strings; strongly typed entries (declared by
 //    a port) are converted by the blackboard itself.
@@ -16,6 +21,7 @@
 #include <limits>
 #include <string>
 
+#include "script/number_text.hpp"
 #include "servotree/bt/convert.hpp"
 #include "servotree/bt/errors.hpp"
 
@@ -111,7 +117,7 @@ class Evaluator {
 
  private:
   [[noreturn]] void fail(std::size_t position, const std::string& problem) const {
-    throw RuntimeError("script '" + program_.text + "': at " + std::to_string(position) + ": " + problem);
+    throw RuntimeError("script '" + excerptAround(program_.text, position) + "': at " + std::to_string(position) + ": " + problem);
   }
 
   Any eval(const Node& node) {
@@ -157,9 +163,21 @@ class Evaluator {
 
   // ---- operators ----------------------------------------------------------------------
 
+  /// `value` as an operand of an arithmetic operator: numbers as they are, a string that is
+  /// a number as that number, anything else unchanged (the operator then names it).
+  Any arithmeticOperand(Any value, std::size_t position) const {
+    if (!value.isString()) return value;
+    auto number = numberInText(value.stringValue());
+    if (!number) return value;
+    constexpr std::int64_t kTwoTo53 = std::int64_t{1} << 53;
+    if (number->isIntegral() && (number->integerValue() > kTwoTo53 || number->integerValue() < -kTwoTo53))
+      fail(position, describe(value) + " holds an integer too large to compute with exactly");
+    return *number;
+  }
+
   Any unary(const Node& node) {
     const Node& operand = *node.children[0];
-    const Any value = eval(operand);
+    const Any value = arithmeticOperand(eval(operand), node.position);
     requireValue(value, operand, node.position, [&] { return std::string("the operand of '") + spell(node.op) + "'"; });
     if (!value.isNumber())
       fail(node.position, std::string("'") + spell(node.op) + "' needs a number, not " + describe(value));
@@ -204,9 +222,14 @@ class Evaluator {
 
   Any binary(const Node& node) {
     // Both sides are evaluated before the operator looks at them (BT.CPP has no short circuit).
-    const Any left = eval(*node.children[0]);
-    const Any right = eval(*node.children[1]);
+    Any left = eval(*node.children[0]);
+    Any right = eval(*node.children[1]);
     const std::string_view op = spell(node.op);
+    const bool joins = node.op == Op::Concat || (node.op == Op::Add && left.isString() && right.isString());
+    if (!joins) {
+      left = arithmeticOperand(std::move(left), node.position);
+      right = arithmeticOperand(std::move(right), node.position);
+    }
     requireValue(left, *node.children[0], node.position,
                  [&] { return "the left operand of '" + std::string(op) + "'"; });
     requireValue(right, *node.children[1], node.position,
@@ -315,7 +338,13 @@ class Evaluator {
 
   bool compare(const Any& left, const Any& right, Op op, std::size_t position) {
     if (left.isNumber() && right.isNumber()) return compareNumbers(left, right, op);
-    if (left.isString() && right.isString()) return compareStrings(left.stringValue(), right.stringValue(), op);
+    if (left.isString() && right.isString()) {
+      // Two numbers given as text (say, literals from SubTree ports) compare as numbers.
+      auto l = numberInText(left.stringValue());
+      auto r = l ? numberInText(right.stringValue()) : std::nullopt;
+      if (l && r) return compareNumbers(*l, *r, op);
+      return compareStrings(left.stringValue(), right.stringValue(), op);
+    }
     if ((left.isString() && right.isNumber()) || (left.isNumber() && right.isString())) {
       const Any& text = left.isString() ? left : right;
       auto number = stringAsNumber(text.stringValue());
@@ -382,32 +411,15 @@ class Evaluator {
   }
 
   /// The new value of `x op= value`, before it is converted to the type of x.
-  Any compound(const Node& node, const Any& current, const Any& value) {
+  Any compound(const Node& node, const Any& current_value, const Any& given) {
     const std::string op = spell(node.op);
-    if (value.isNumber()) {
-      if (!current.isNumber())
-        fail(node.position, "'" + op + "' needs a number in '" + node.name + "', which holds " + kindName(current));
-      // Integers stay exact where BT.CPP's double arithmetic would round (beyond 2^53).
-      if (current.isIntegral() && value.isIntegral() && node.op != Op::DivideAssign) {
-        std::int64_t result = 0;
-        const std::int64_t a = current.integerValue();
-        const std::int64_t b = value.integerValue();
-        const bool overflow = node.op == Op::AddAssign        ? __builtin_add_overflow(a, b, &result)
-                              : node.op == Op::SubtractAssign ? __builtin_sub_overflow(a, b, &result)
-                                                              : __builtin_mul_overflow(a, b, &result);
-        if (!overflow) return Any(result);
-      }
-      const double a = current.realValue();
-      const double b = value.realValue();
-      switch (node.op) {
-        case Op::AddAssign: return Any(a + b);
-        case Op::SubtractAssign: return Any(a - b);
-        case Op::MultiplyAssign: return Any(a * b);
-        case Op::DivideAssign: return Any(a / b);
-        default: break;
-      }
-      fail(node.position, "internal error: unknown assignment");
-    }
+    const bool joins = node.op == Op::AddAssign && current_value.isString() && given.isString();
+    const Any current = joins ? current_value : arithmeticOperand(current_value, node.position);
+    const Any value = joins ? given : arithmeticOperand(given, node.position);
+    // An entry holding numeric text keeps holding text, now of the computed number.
+    if (current_value.isString() && current.isNumber() && value.isNumber())
+      return Any(numberAsEntryText(numericCompound(node, current, value)));
+    if (value.isNumber()) return numericCompound(node, current, value);
     if (value.isString()) {
       if (node.op != Op::AddAssign) fail(node.position, "'" + op + "' cannot be used with a string (only '+=' can)");
       if (!current.isString())
@@ -416,6 +428,33 @@ class Evaluator {
       return checkedString(current.stringValue() + value.stringValue(), node.position);
     }
     fail(node.position, "'" + op + "' cannot be used with " + describe(value));
+  }
+
+  /// `current op value` for two numbers.
+  Any numericCompound(const Node& node, const Any& current, const Any& value) {
+    if (!current.isNumber())
+      fail(node.position, "'" + std::string(spell(node.op)) + "' needs a number in '" + node.name + "', which holds " +
+                              kindName(current));
+    // Integers stay exact where BT.CPP's double arithmetic would round (beyond 2^53).
+    if (current.isIntegral() && value.isIntegral() && node.op != Op::DivideAssign) {
+      std::int64_t result = 0;
+      const std::int64_t a = current.integerValue();
+      const std::int64_t b = value.integerValue();
+      const bool overflow = node.op == Op::AddAssign        ? __builtin_add_overflow(a, b, &result)
+                            : node.op == Op::SubtractAssign ? __builtin_sub_overflow(a, b, &result)
+                                                            : __builtin_mul_overflow(a, b, &result);
+      if (!overflow) return Any(result);
+    }
+    const double a = current.realValue();
+    const double b = value.realValue();
+    switch (node.op) {
+      case Op::AddAssign: return Any(a + b);
+      case Op::SubtractAssign: return Any(a - b);
+      case Op::MultiplyAssign: return Any(a * b);
+      case Op::DivideAssign: return Any(a / b);
+      default: break;
+    }
+    fail(node.position, "internal error: unknown assignment");
   }
 
   /// Writes `value` to the variable of `node`; `entry` is null if it does not exist yet.

@@ -25,7 +25,7 @@ T convertFromString(std::string_view text) {
   } else {
     throw RuntimeError("no conversion from string to " + demangle(typeid(T)) +
                        " is registered (specialise servotree::bt::convertFromString<T>); text was '" +
-                       std::string(text) + "'");
+                       quoteForMessage(text) + "'");
   }
 }
 
