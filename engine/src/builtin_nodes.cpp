@@ -24,6 +24,7 @@
 #include "servotree/bt/decorators/force_success_node.hpp"
 #include "servotree/bt/decorators/inverter_node.hpp"
 #include "servotree/bt/decorators/keep_running_until_failure_node.hpp"
+#include "servotree/bt/decorators/loop_node.hpp"
 #include "servotree/bt/decorators/precondition_node.hpp"
 #include "servotree/bt/decorators/repeat_node.hpp"
 #include "servotree/bt/decorators/retry_node.hpp"
@@ -64,6 +65,10 @@ void registerBuiltinNodes(BehaviorTreeFactory& factory) {
   factory.registerNodeType<PreconditionNode>("Precondition");
   factory.registerNodeType<EntryUpdatedDecorator>("SkipUnlessUpdated", NodeStatus::SKIPPED);
   factory.registerNodeType<EntryUpdatedDecorator>("WaitValueUpdate", NodeStatus::RUNNING);
+  factory.registerNodeType<LoopNode<int>>("LoopInt");
+  factory.registerNodeType<LoopNode<double>>("LoopDouble");
+  factory.registerNodeType<LoopNode<std::string>>("LoopString");
+  factory.registerNodeType<LoopNode<bool>>("LoopBool");
 
   factory.registerNodeType<AlwaysSuccessNode>("AlwaysSuccess");
   factory.registerNodeType<AlwaysFailureNode>("AlwaysFailure");
