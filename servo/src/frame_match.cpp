@@ -8,7 +8,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "servotree/servo/flow_image.hpp"
-#include "servotree/servo/object_locator.hpp"
 
 namespace servotree::servo {
 
@@ -20,58 +19,106 @@ cv::Mat regionFlow(const cv::Mat& demo_gray, const cv::Mat& demo_mask, const cv:
   return flow.computeInRegion(demo_gray, live_gray, cv::boundingRect(demo_mask));
 }
 
+// The forward-backward consistency mask of `forward` (demo -> live_input). In region mode the
+// backward flow only matters where the object's pixels land in the live image: the mask's box
+// moved by the forward flow's median there, in region mode like the forward pass.
+cv::Mat consistencyMask(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_input,
+                        const cv::Mat& forward, OpticalFlow& flow, const MatchParams& params) {
+  cv::Mat backward;
+  if (params.flow_in_region) {
+    const cv::Rect box = cv::boundingRect(demo.mask);
+    std::vector<float> du, dv;
+    for (int v = box.y; v < box.y + box.height; ++v)
+      for (int u = box.x; u < box.x + box.width; ++u)
+        if (demo.mask.at<std::uint8_t>(v, u)) {
+          const cv::Vec2f f = forward.at<cv::Vec2f>(v, u);
+          du.push_back(f[0]);
+          dv.push_back(f[1]);
+        }
+    const auto median = [](std::vector<float>& x) {
+      if (x.empty()) return 0.0f;
+      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+      return x[x.size() / 2];
+    };
+    const cv::Rect live_box = (box + cv::Point(static_cast<int>(std::lround(median(du))),
+                                               static_cast<int>(std::lround(median(dv))))) &
+                              cv::Rect(0, 0, live_input.cols, live_input.rows);
+    backward = live_box.area() > 0 ? flow.computeInRegion(live_input, demo_gray, live_box)
+                                   : flow.compute(live_input, demo_gray);
+  } else {
+    backward = flow.compute(live_input, demo_gray);
+  }
+  return flowConsistencyMask(forward, backward, params.consistency);
+}
+
+// Flow and consistency from the demo to `live_input` (the live grey image, maybe moved back by
+// an object location); the check dropped when it confirms too little.
+DemoLiveFlow flowTo(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_input, OpticalFlow& flow,
+                    const MatchParams& params, int* confirmed) {
+  DemoLiveFlow out;
+  out.flow = regionFlow(demo_gray, demo.mask, live_input, flow, params);
+  *confirmed = 0;
+  if (!params.check_consistency) return out;
+  out.valid = consistencyMask(demo, demo_gray, live_input, out.flow, flow, params);
+  *confirmed = cv::countNonZero(out.valid & demo.mask);
+  if (*confirmed < params.consistency_min_fraction * cv::countNonZero(demo.mask)) {
+    out.valid.release();
+    out.consistency_dropped = true;
+  }
+  return out;
+}
+
+// The flow to the live image moved back by `where` (so the object sits about where the demo saw
+// it), turned into demo -> live flow: live pixel = where.demo_to_live * (p + flow(p)).
+DemoLiveFlow flowFromLocation(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_gray,
+                              OpticalFlow& flow, const MatchParams& params, const ObjectLocation& where,
+                              int* confirmed) {
+  cv::Mat moved_back;
+  cv::warpAffine(live_gray, moved_back, cv::Mat(where.demo_to_live), live_gray.size(),
+                 cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  DemoLiveFlow out = flowTo(demo, demo_gray, moved_back, flow, params, confirmed);
+  const cv::Matx23d& A = where.demo_to_live;
+  for (int v = 0; v < out.flow.rows; ++v) {
+    cv::Vec2f* f = out.flow.ptr<cv::Vec2f>(v);
+    for (int u = 0; u < out.flow.cols; ++u) {
+      const double x = u + f[u][0], y = v + f[u][1];
+      f[u] = cv::Vec2f(static_cast<float>(A(0, 0) * x + A(0, 1) * y + A(0, 2) - u),
+                       static_cast<float>(A(1, 0) * x + A(1, 1) * y + A(1, 2) - v));
+    }
+  }
+  out.located = where;
+  return out;
+}
+
+std::optional<ObjectLocation> usableLocation(const DemoKeyframe& demo, const cv::Mat& live_rgb,
+                                             const MatchParams& params) {
+  if (demo.view.rgb.empty()) return std::nullopt;
+  std::optional<ObjectLocation> found = locateObject(demo.view.rgb, demo.mask, live_rgb, params.locator);
+  // Only a clearly better place counts: where the object still roughly lies where the demo
+  // saw it (an occluding finger, a small turn), the flow does better on its own.
+  if (!found || found->rms_colour_error >= params.locate_max_rms_error ||
+      found->rms_colour_error >= 0.5 * found->rms_at_demo_position)
+    return std::nullopt;
+  const bool moved = std::hypot(found->offset_px.x, found->offset_px.y) > params.locate_min_shift_px ||
+                     std::abs(found->turn_rad) * 180.0 / M_PI > params.locate_min_turn_deg;
+  return moved ? found : std::nullopt;
+}
+
 }  // namespace
 
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params) {
-  DemoLiveFlow out;
-  cv::Mat live_input = live_gray;
-  if (params.locate_object && !demo.view.rgb.empty()) {
-    const std::optional<ObjectLocation> found = locateObject(demo.view.rgb, demo.mask, live_rgb);
-    // Only a clearly better place counts: where the object still roughly lies where the demo
-    // saw it (an occluding finger, a turn), the flow does better on its own.
-    if (found && found->rms_colour_error < params.locate_max_rms_error &&
-        found->rms_colour_error < 0.5 * found->rms_at_demo_position &&
-        std::hypot(found->offset_px.x, found->offset_px.y) > params.locate_min_shift_px) {
-      out.located_shift_px = found->offset_px;
-      // The live image moved back by the offset: the object sits about where the demo saw it.
-      const cv::Mat back = (cv::Mat_<double>(2, 3) << 1, 0, found->offset_px.x, 0, 1, found->offset_px.y);
-      cv::warpAffine(live_gray, live_input, back, live_gray.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                     cv::BORDER_REPLICATE);
-    }
-  }
-  out.flow = regionFlow(demo_gray, demo.mask, live_input, flow, params);
-  if (params.check_consistency) {
-    // The backward flow only matters where the object's pixels land in the live image: the
-    // mask's box moved by the forward flow's median there, in region mode like the forward pass.
-    cv::Mat backward;
-    if (params.flow_in_region) {
-      const cv::Rect box = cv::boundingRect(demo.mask);
-      std::vector<float> du, dv;
-      for (int v = box.y; v < box.y + box.height; ++v)
-        for (int u = box.x; u < box.x + box.width; ++u)
-          if (demo.mask.at<std::uint8_t>(v, u)) {
-            const cv::Vec2f f = out.flow.at<cv::Vec2f>(v, u);
-            du.push_back(f[0]);
-            dv.push_back(f[1]);
-          }
-      const auto median = [](std::vector<float>& x) {
-        if (x.empty()) return 0.0f;
-        std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
-        return x[x.size() / 2];
-      };
-      const cv::Rect live_box = (box + cv::Point(static_cast<int>(std::lround(median(du))),
-                                                 static_cast<int>(std::lround(median(dv))))) &
-                                cv::Rect(0, 0, live_input.cols, live_input.rows);
-      backward = live_box.area() > 0 ? flow.computeInRegion(live_input, demo_gray, live_box)
-                                     : flow.compute(live_input, demo_gray);
-    } else {
-      backward = flow.compute(live_input, demo_gray);
-    }
-    out.valid = flowConsistencyMask(out.flow, backward, params.consistency);
-  }
-  if (out.located_shift_px != cv::Point2f(0, 0)) out.flow += cv::Scalar(out.located_shift_px.x, out.located_shift_px.y);
-  return out;
+  int confirmed = 0;
+  if (params.locate_object)
+    if (const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params))
+      return flowFromLocation(demo, demo_gray, live_gray, flow, params, *where, &confirmed);
+  DemoLiveFlow plain = flowTo(demo, demo_gray, live_gray, flow, params, &confirmed);
+  if (!params.locate_when_lost || !plain.consistency_dropped || params.locate_object) return plain;
+  const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params);
+  if (!where) return plain;
+  int confirmed_located = 0;
+  DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where, &confirmed_located);
+  return confirmed_located > confirmed ? located : plain;
 }
 
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
@@ -89,6 +136,8 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
   DemoLiveFlow f = demoToLiveFlow(demo, demo_gray, live.rgb, live_gray, flow, params);
   m.flow = std::move(f.flow);
   m.flow_valid = std::move(f.valid);
+  m.consistency_dropped = f.consistency_dropped;
+  m.located = f.located;
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();

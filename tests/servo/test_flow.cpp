@@ -221,5 +221,37 @@ TEST(ServoObjectLocator, FindsTheDemoObjectWhereverItMovedAndOnlyThen) {
   EXPECT_FALSE(locateObject(demo, cv::Mat(128, 128, CV_8UC1, cv::Scalar(255)), live));  // fills the view
 }
 
+TEST(ServoObjectLocator, FindsATurnedObjectAndLeavesTheDemoImageAlone) {
+  // A two-coloured bar (so its turn is not ambiguous), turned by 40 degrees and moved.
+  cv::Mat demo(160, 160, CV_8UC3, cv::Scalar(180, 150, 110));
+  cv::Mat mask(160, 160, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(demo, cv::Rect(30, 40, 14, 12), cv::Scalar(230, 40, 30), cv::FILLED);
+  cv::rectangle(demo, cv::Rect(44, 40, 14, 12), cv::Scalar(40, 60, 220), cv::FILLED);
+  cv::rectangle(mask, cv::Rect(30, 40, 28, 12), cv::Scalar(255), cv::FILLED);
+  const cv::Point2f centre(44.0f, 46.0f);
+  cv::Mat R = cv::getRotationMatrix2D(centre, 40.0, 1.0);
+  R.at<double>(0, 2) += 60;
+  R.at<double>(1, 2) += 50;
+  cv::Mat object, object_mask, live = cv::Mat(160, 160, CV_8UC3, cv::Scalar(180, 150, 110));
+  cv::warpAffine(demo, object, R, demo.size(), cv::INTER_NEAREST);
+  cv::warpAffine(mask, object_mask, R, mask.size(), cv::INTER_NEAREST);
+  object.copyTo(live, object_mask);
+  const cv::Mat demo_before = demo.clone();
+  const std::optional<ObjectLocation> found = locateObject(demo, mask, live);
+  ASSERT_TRUE(found);
+  EXPECT_NEAR(found->turn_rad * 180.0 / M_PI, 40.0, 5.01);
+  EXPECT_NEAR(found->offset_px.x, 60.0f, 2.0f);
+  EXPECT_NEAR(found->offset_px.y, 50.0f, 2.0f);
+  EXPECT_LT(found->rms_colour_error, 0.5 * found->rms_at_demo_position);
+  EXPECT_EQ(cv::norm(demo, demo_before, cv::NORM_INF), 0.0);
+  // Shifts only: the turned bar is found worse than with the turn search.
+  LocatorParams shifts_only;
+  shifts_only.max_turn_deg = 0;
+  const std::optional<ObjectLocation> shifted = locateObject(demo, mask, live, shifts_only);
+  ASSERT_TRUE(shifted);
+  EXPECT_EQ(shifted->turn_rad, 0.0);
+  EXPECT_GT(shifted->rms_colour_error, found->rms_colour_error);
+}
+
 }  // namespace
 }  // namespace servotree::servo

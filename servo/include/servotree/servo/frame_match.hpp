@@ -12,6 +12,7 @@
 #include "servotree/servo/demo_keyframe.hpp"
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_consistency.hpp"
+#include "servotree/servo/object_locator.hpp"
 #include "servotree/servo/observation.hpp"
 #include "servotree/servo/ransac_fit.hpp"
 
@@ -28,19 +29,33 @@ struct MatchParams {
   // the only place correspondences come from; false: the whole image at full effort.
   bool flow_in_region = true;
   FlowConsistencyParams consistency;
-  // Find the demo's object in the live image before the flow (object_locator.hpp): the live
-  // image is shifted by the located offset when it exceeds locate_min_shift_px, the match's RMS
-  // colour error is under locate_max_rms_error and under half of that at the demo's position.
-  // Off by default: in whole shape-sorting episodes it let selection prefer demos whose object
-  // lay far away and turned, which the servo then could not finish (docs/servo.md).
+  // When the check confirms less than this fraction of the demo's foreground, it is dropped for
+  // this match: far from the keyframe (a block shifted by centimetres and turned by tens of
+  // degrees) the backward flow disagrees almost everywhere, and the unchecked flow with RANSAC
+  // and the colour check still brings the arm closer, where the check then holds again.
+  double consistency_min_fraction = 0.2;
+  // Find the demo's object in the live image (object_locator.hpp: shift and in-image turn)
+  // and take the flow from the live image moved back by that, so the flow only follows what is
+  // left. locate_object: always first, used when the match's RMS colour error is under
+  // locate_max_rms_error and under half of that at the demo's position and the object moved
+  // more than locate_min_shift_px or turned more than locate_min_turn_deg. Off by default: in
+  // whole shape-sorting episodes it let selection prefer demos whose object lay far away and
+  // turned (docs/servo.md). locate_when_lost (needs check_consistency): only when the plain
+  // flow is lost (the check confirms less than consistency_min_fraction), and the located flow
+  // is kept when its check confirms more; the servo's default (ServoParams).
   bool locate_object = false;
+  bool locate_when_lost = false;
   double locate_min_shift_px = 6.0;
+  double locate_min_turn_deg = 5.0;
   double locate_max_rms_error = 60.0;
+  LocatorParams locator;
 };
 
 struct FrameMatch {
   cv::Mat flow;        // demo -> live, CV_32FC2
-  cv::Mat flow_valid;  // consistency mask, empty when not checked
+  cv::Mat flow_valid;  // consistency mask, empty when not checked or dropped
+  bool consistency_dropped = false;  // checked, but it confirmed too little (consistency_min_fraction)
+  std::optional<ObjectLocation> located;  // the object location the flow started from, if any
   Correspondences correspondences;      // camera-frame points and colours
   Eigen::Matrix3Xd points_demo_tcp;     // the same points in the demo TCP frame
   Eigen::Matrix3Xd points_live_tcp;     // and in the live TCP frame
@@ -55,14 +70,16 @@ struct FrameMatch {
 std::optional<double> meanInlierColourError(const FrameMatch& match);
 
 // The demo -> live flow as matchFrame computes it: in region mode around the demo's mask when
-// params.flow_in_region; first shifted by where locateObject finds the demo's object when
-// params.locate_object and the object lies more than locate_min_shift_px away; with the
-// forward-backward consistency mask when params.check_consistency (else `valid` is empty).
-// `demo_gray` is the demo's flow input (its grey image, maybe with the background flattened).
+// params.flow_in_region; after locating the demo's object as params.locate_object /
+// locate_when_lost say; with the forward-backward consistency mask when params.check_consistency
+// (`valid` empty when not checked or when it confirmed less than consistency_min_fraction of the
+// foreground: `consistency_dropped`). `demo_gray` is the demo's flow input (its grey image, maybe
+// with the background flattened).
 struct DemoLiveFlow {
   cv::Mat flow;   // CV_32FC2, demo -> live in live image coordinates
   cv::Mat valid;  // CV_8UC1 consistency mask, or empty
-  cv::Point2f located_shift_px{0, 0};  // the object location's shift applied first, or 0
+  bool consistency_dropped = false;
+  std::optional<ObjectLocation> located;  // the object location applied first, if one was
 };
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params);

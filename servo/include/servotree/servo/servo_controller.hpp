@@ -39,9 +39,12 @@ struct ServoParams {
   // object's outline it is pulled towards the table's or the fingers' motion, which biased the
   // converged yaw by up to 1.5 degrees with the block turned against the table (servo-check
   // --parts on development scenes); it costs a second flow computation per servo step.
+  // Where it finds the flow lost (a block centimetres away and turned by tens of degrees from
+  // where the selected demo saw it), the servo first locates the block (locate_when_lost).
   ServoParams() {
     match.ransac.dof = FitDof::XyzYaw;
     match.check_consistency = true;
+    match.locate_when_lost = true;
   }
 };
 
