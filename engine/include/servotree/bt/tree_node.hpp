@@ -138,8 +138,11 @@ class TreeNode {
   void setStatus(NodeStatus new_status) {
     const NodeStatus previous = status_;
     status_ = new_status;
-    if (previous != new_status && context_ && !context_->status_observers.empty())
-      notifyStatusChange(previous, new_status);
+    if (previous != new_status && context_) {
+      if (context_->status_mirror)
+        context_->status_mirror[config_.uid].store(packStatusChange(previous, new_status), std::memory_order_relaxed);
+      if (!context_->status_observers.empty()) notifyStatusChange(previous, new_status);
+    }
   }
 
  private:
