@@ -5,6 +5,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "servotree/bt/loggers/console_logger.hpp"
+#include "servotree/bt/loggers/groot2_publisher.hpp"
 #include "servotree/bt/loggers/statistics_observer.hpp"
 #include "servotree/bt/loggers/trace_file_logger.hpp"
 #include "sim_host.hpp"
@@ -32,8 +33,21 @@ bool applySetting(bt::Blackboard& blackboard, const std::string& setting, std::s
   return true;
 }
 
-int runTree(const std::vector<std::string>& args) {
-  std::string file, tree_id, trace_file, period_text = "10", max_ticks_text = "0";
+/// `--groot2` takes an optional port: alone (or before another option or the tree file) it
+/// means the default port, so the parser is given that port explicitly.
+std::vector<std::string> withGroot2Port(std::vector<std::string> args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != "--groot2") continue;
+    const bool port_follows = i + 1 < args.size() && !args[i + 1].empty() &&
+                              args[i + 1].find_first_not_of("0123456789") == std::string::npos;
+    if (!port_follows) args.insert(args.begin() + long(i) + 1, std::to_string(bt::Groot2Publisher::kDefaultPort));
+  }
+  return args;
+}
+
+int runTree(const std::vector<std::string>& raw_args) {
+  const std::vector<std::string> args = withGroot2Port(raw_args);
+  std::string file, tree_id, trace_file, period_text = "10", max_ticks_text = "0", groot2_port_text;
   std::vector<std::string> plugins, settings;
   bool print_blackboard = false, log = false, stats = false;
   SimRunOptions sim;
@@ -49,6 +63,8 @@ int runTree(const std::vector<std::string>& args) {
   parser.repeated("--set", &settings, "KEY=VALUE", "write the root blackboard before the first tick");
   parser.flag("--print-blackboard", &print_blackboard, "print the root blackboard as JSON on the last line");
   parser.option("--trace", &trace_file, "FILE.jsonl", "write every status change as JSON lines");
+  parser.option("--groot2", &groot2_port_text, "[PORT]",
+                "let Groot2 watch the tree live on PORT and PORT+1 (default 1667; see docs/groot2.md)");
   parser.option("--tick-period", &period_text, "MS", "longest wait between ticks (default 10; a wake-up ends it)");
   parser.option("--max-ticks", &max_ticks_text, "N", "stop (halting the tree) after N ticks (default: no limit)");
   parser.option("--sim", &sim.scene, "SCENE", "drive the simulated robot in this scene (e.g. shape_sorting)");
@@ -65,6 +81,11 @@ int runTree(const std::vector<std::string>& args) {
   long period_ms = 0, max_ticks = 0;
   if (!parseLong(period_text, period_ms) || period_ms < 0) {
     std::cerr << "servotree run: --tick-period must be a whole number of milliseconds >= 0, got '" << period_text << "'\n";
+    return kInvalidInput;
+  }
+  long groot2_port = 0;
+  if (!groot2_port_text.empty() && (!parseLong(groot2_port_text, groot2_port) || groot2_port < 1 || groot2_port > 65534)) {
+    std::cerr << "servotree run: --groot2 needs a TCP port from 1 to 65534, got '" << groot2_port_text << "'\n";
     return kInvalidInput;
   }
   if (!parseLong(max_ticks_text, max_ticks) || max_ticks < 0) {
@@ -115,11 +136,14 @@ int runTree(const std::vector<std::string>& args) {
     return kInvalidInput;
   }
 
+  // Declared after the tree, so it stops serving before the tree is destroyed.
+  std::unique_ptr<bt::Groot2Publisher> groot2;
   std::unique_ptr<bt::TraceFileLogger> trace;
   std::unique_ptr<bt::ConsoleLogger> console;
   std::unique_ptr<bt::StatisticsObserver> statistics;
   bt::NodeStatus status = bt::NodeStatus::IDLE;
   try {
+    if (groot2_port) groot2 = std::make_unique<bt::Groot2Publisher>(tree, static_cast<unsigned>(groot2_port));
     if (!trace_file.empty()) trace = std::make_unique<bt::TraceFileLogger>(tree, trace_file);
     if (trace && episode) {
       // The task nodes' steps (a selection's every candidate and score, servo results) go into

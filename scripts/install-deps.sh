@@ -9,8 +9,8 @@ fi
 packages=(
   # build tools
   build-essential cmake ninja-build pkg-config git
-  # engine/: XML parser; tests and benchmarks
-  libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # engine/: XML parser; ZeroMQ for live monitoring in Groot2; tests and benchmarks
+  libtinyxml2-dev cppzmq-dev libzmq3-dev libgtest-dev libgmock-dev libbenchmark-dev
   # servo/: geometry, vision, demo manifests
   libeigen3-dev libopencv-dev libopencv-contrib-dev nlohmann-json3-dev libpcl-dev
   # sim/: physics, inverse kinematics, headless rendering

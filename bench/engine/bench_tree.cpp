@@ -1,15 +1,23 @@
 // Engine speed: loading + instantiating a ~1000-node tree from XML, and one full tick of it,
-// bare and with each observer attached. The tree: a Sequence of 100 Fallbacks, each with
+// bare and with each observer attached (the Groot2 publisher with no client and with a client
+// polling statuses every millisecond). The tree: a Sequence of 100 Fallbacks, each with
 // 8 AlwaysFailure and 1 AlwaysSuccess (1001 nodes, all visited every tick).
 // Run: build/bin/bench_engine   (figures in docs/benchmarks.md)
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "servotree/bt/factory.hpp"
+#include "servotree/bt/loggers/groot2_publisher.hpp"
 #include "servotree/bt/loggers/statistics_observer.hpp"
 #include "servotree/bt/loggers/trace_file_logger.hpp"
+#ifdef SERVOTREE_BENCH_GROOT2
+#include <zmq.hpp>
+#include <zmq_addon.hpp>
+#endif
 
 using namespace servotree::bt;
 
@@ -95,5 +103,46 @@ void BM_TickWithTraceFile(benchmark::State& state) {
   reportPerNode(state);
 }
 BENCHMARK(BM_TickWithTraceFile);
+
+#ifdef SERVOTREE_BENCH_GROOT2
+constexpr unsigned kGroot2Port = 17667;
+
+void BM_TickWithGroot2NoClient(benchmark::State& state) {
+  BehaviorTreeFactory factory;
+  Tree tree = factory.createTreeFromText(wideTreeXml());
+  Groot2Publisher publisher(tree, kGroot2Port);
+  for (auto _ : state) benchmark::DoNotOptimize(tree.tickExactlyOnce());
+  reportPerNode(state);
+}
+BENCHMARK(BM_TickWithGroot2NoClient);
+
+// A client asking for every node's status each millisecond (Groot2 itself asks less often).
+void BM_TickWithGroot2PollingClient(benchmark::State& state) {
+  BehaviorTreeFactory factory;
+  Tree tree = factory.createTreeFromText(wideTreeXml());
+  Groot2Publisher publisher(tree, kGroot2Port);
+  std::atomic<bool> polling{true};
+  std::thread client([&] {
+    zmq::context_t context;
+    zmq::socket_t socket(context, zmq::socket_type::req);
+    socket.set(zmq::sockopt::linger, 0);
+    socket.set(zmq::sockopt::rcvtimeo, 1000);
+    socket.connect("tcp://127.0.0.1:" + std::to_string(kGroot2Port));
+    const std::string status_request{char(2), 'S', 1, 0, 0, 0};
+    while (polling) {
+      socket.send(zmq::buffer(status_request));
+      std::vector<zmq::message_t> reply;
+      if (!zmq::recv_multipart(socket, std::back_inserter(reply))) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  for (auto _ : state) benchmark::DoNotOptimize(tree.tickExactlyOnce());
+  polling = false;
+  client.join();
+  state.counters["requests"] = double(publisher.requestsServed());
+  reportPerNode(state);
+}
+BENCHMARK(BM_TickWithGroot2PollingClient);
+#endif
 
 }  // namespace

@@ -277,7 +277,7 @@ std::string readFile(const std::filesystem::path& path, const std::string& inclu
   const std::string name = quoteForMessage(path.string());
   auto refuse = [&](const std::string& problem) -> TreeLoadError {
     if (!included_from.empty()) return TreeLoadError(included_from, line, "included file '" + name + "' " + problem);
-    return TreeLoadError(path.string(), 0, problem);
+    return TreeLoadError(path.string(), 0, "the file " + problem);
   };
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
