@@ -74,21 +74,26 @@ void reportPerNode(benchmark::State& state) {
       benchmark::Counter(double(state.iterations()) * kNodes, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_TickBare(benchmark::State& state) {
+/// Ticks the wide tree for the benchmark with `Attached` (an observer or publisher built from
+/// the tree and `args`) alive the whole time.
+template <typename Attached, typename... Args>
+void tickWith(benchmark::State& state, Args... args) {
   BehaviorTreeFactory factory;
   Tree tree = factory.createTreeFromText(wideTreeXml());
+  Attached attached(tree, args...);
   for (auto _ : state) benchmark::DoNotOptimize(tree.tickExactlyOnce());
   reportPerNode(state);
 }
+
+/// Nothing attached.
+struct Nothing {
+  explicit Nothing(Tree&) {}
+};
+
+void BM_TickBare(benchmark::State& state) { tickWith<Nothing>(state); }
 BENCHMARK(BM_TickBare);
 
-void BM_TickWithStatistics(benchmark::State& state) {
-  BehaviorTreeFactory factory;
-  Tree tree = factory.createTreeFromText(wideTreeXml());
-  StatisticsObserver statistics(tree);
-  for (auto _ : state) benchmark::DoNotOptimize(tree.tickExactlyOnce());
-  reportPerNode(state);
-}
+void BM_TickWithStatistics(benchmark::State& state) { tickWith<StatisticsObserver>(state); }
 BENCHMARK(BM_TickWithStatistics);
 
 void BM_TickWithTraceFile(benchmark::State& state) {
@@ -107,13 +112,7 @@ BENCHMARK(BM_TickWithTraceFile);
 #ifdef SERVOTREE_BENCH_GROOT2
 constexpr unsigned kGroot2Port = 17667;
 
-void BM_TickWithGroot2NoClient(benchmark::State& state) {
-  BehaviorTreeFactory factory;
-  Tree tree = factory.createTreeFromText(wideTreeXml());
-  Groot2Publisher publisher(tree, kGroot2Port);
-  for (auto _ : state) benchmark::DoNotOptimize(tree.tickExactlyOnce());
-  reportPerNode(state);
-}
+void BM_TickWithGroot2NoClient(benchmark::State& state) { tickWith<Groot2Publisher>(state, kGroot2Port); }
 BENCHMARK(BM_TickWithGroot2NoClient);
 
 // A client asking for every node's status each millisecond (Groot2 itself asks less often).
