@@ -65,6 +65,7 @@ ServoStep KeyframeServo::step(const Observation& live) {
   };
 
   std::string problem;
+  bool cautious = false;  // poor geometry, but enough agreeing inliers to step towards the fit
   const FitResult& fit = out.match.fit;
   if (!fit) {
     problem = std::string("no fit (") + toString(fit.reason) + "): " + fit.message;
@@ -72,17 +73,33 @@ ServoStep KeyframeServo::step(const Observation& live) {
     out.correction = fit.fit->T_dst_src;
     out.loss = servoLoss(out.correction, params_.loss);
     std::ostringstream poor;
-    if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
-      poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;
-    else if (fit.fit->mean_residual_m > params_.max_mean_residual_m)
-      poor << "poor fit: mean residual " << fit.fit->mean_residual_m * 1000.0 << " mm above "
-           << params_.max_mean_residual_m * 1000.0 << " mm";
-    else if (params_.max_mean_colour_error > 0.0) {
-      const double colour_error = *meanInlierColourError(out.match);
-      if (colour_error > params_.max_mean_colour_error)
-        poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
+    const double colour_error = params_.max_mean_colour_error > 0.0 ? *meanInlierColourError(out.match) : 0.0;
+    if (params_.max_mean_colour_error > 0.0 && colour_error > params_.max_mean_colour_error) {
+      poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
+    } else {
+      if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
+        poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;
+      else if (fit.fit->mean_residual_m > params_.max_mean_residual_m)
+        poor << "poor fit: mean residual " << fit.fit->mean_residual_m * 1000.0 << " mm above "
+             << params_.max_mean_residual_m * 1000.0 << " mm";
+      cautious = !poor.str().empty() && params_.cautious_min_inlier_ratio > 0.0 &&
+                 fit.fit->inlier_ratio >= params_.cautious_min_inlier_ratio;
     }
     problem = poor.str();
+  }
+  if (cautious) {
+    // A step on this fit, never convergence: held still, the arm would see the same view and
+    // compute the same poor fit again.
+    if (steps_ >= params_.step_limit) {
+      finish(ServoStatus::Failed, target_.label + ": step limit of " + std::to_string(params_.step_limit) +
+                                      " reached, last: " + problem);
+      return out;
+    }
+    out.T_base_tcp_goal = live.T_base_tcp * limitStep(scaleMotion(out.correction, params_.cautious_gain),
+                                                      params_.max_step_m, params_.max_step_rad);
+    out.reason = target_.label + ": cautious step, " + problem;
+    out.status = ServoStatus::Moving;
+    return out;
   }
   if (!problem.empty()) {
     ++consecutive_fit_failures_;

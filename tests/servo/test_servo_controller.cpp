@@ -147,6 +147,31 @@ TEST_F(ServoClosedLoop, StepLimitEndsInFailureNotConvergence) {
   EXPECT_NE(servo.step(world_.observe()).status, ServoStatus::Failed);
 }
 
+TEST_F(ServoClosedLoop, PoorResidualStepsCautiouslyAndNeverConverges) {
+  // Every fit is "poor" by a residual limit no fit meets: the servo still steps (half the
+  // correction) so the view changes, but never reports Converged.
+  world_.T_base_tcp = gripperDown(0.02, -0.015, 0.28, 0.15);
+  ServoParams params;
+  params.max_mean_residual_m = 1e-7;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  const double start_error_m = translationError_m(world_.T_base_tcp, demo_pose_);
+  for (int i = 0; i < 8; ++i) {
+    const ServoStep s = servo.step(world_.observe());
+    ASSERT_EQ(s.status, ServoStatus::Moving) << "step " << i << ": " << s.reason;
+    EXPECT_NE(s.reason.find("cautious step, poor fit: mean residual"), std::string::npos) << s.reason;
+    ASSERT_TRUE(s.T_base_tcp_goal);
+    world_.T_base_tcp = *s.T_base_tcp_goal;
+  }
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 0.5 * start_error_m);
+  // Without cautious steps the same fit holds the arm still and fails after five in a row.
+  params.cautious_min_inlier_ratio = 0.0;
+  KeyframeServo still(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  ServoStep s;
+  for (int i = 0; i < 5; ++i) s = still.step(world_.observe());
+  EXPECT_EQ(s.status, ServoStatus::Failed);
+  EXPECT_FALSE(s.T_base_tcp_goal);
+}
+
 TEST_F(ServoClosedLoop, ThresholdRelaxesAfterSomeStepsUpToTheCap) {
   ServoParams params;
   params.relax_after_steps = 10;
@@ -181,6 +206,7 @@ TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
   // forward-backward check (which already drops most of this flow as inconsistent).
   ServoParams params;
   params.match.locate_object = false;
+  params.match.locate_when_lost = false;
   params.match.check_consistency = false;
   KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
   const ServoStep s = servo.step(world_.observe());

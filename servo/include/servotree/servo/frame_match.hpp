@@ -41,13 +41,16 @@ struct MatchParams {
   // more than locate_min_shift_px or turned more than locate_min_turn_deg. Off by default: in
   // whole shape-sorting episodes it let selection prefer demos whose object lay far away and
   // turned (docs/servo.md). locate_when_lost (needs check_consistency): only when the plain
-  // flow is lost (the check confirms less than consistency_min_fraction), and the located flow
-  // is kept when its check confirms more; the servo's default (ServoParams).
+  // flow is lost (the check confirms less than consistency_min_fraction, or the object pixels it
+  // carries land on colours further than lost_colour_error from theirs, RGB L2), and the located
+  // flow is kept when it is not lost or lands on closer colours; the servo's default
+  // (ServoParams).
   bool locate_object = false;
   bool locate_when_lost = false;
   double locate_min_shift_px = 6.0;
   double locate_min_turn_deg = 5.0;
   double locate_max_rms_error = 60.0;
+  double lost_colour_error = 80.0;
   LocatorParams locator;
 };
 

@@ -29,6 +29,12 @@ struct ServoParams {
   double min_inlier_ratio = 0.25;
   double max_mean_residual_m = 0.0015;
   double max_mean_colour_error = 80.0;
+  // A fit poor by its inlier ratio or residual alone, with at least this inlier ratio, still
+  // moves the arm by cautious_gain of its correction (status Moving, reason "cautious step",
+  // never Converged): held still at rest, the arm would see the same view and compute the same
+  // poor fit again, while a step changes the view. 0: poor fits never move the arm.
+  double cautious_min_inlier_ratio = 0.1;
+  double cautious_gain = 0.5;
   int step_limit = 60;                 // steps per keyframe before giving up
   int relax_after_steps = 20;          // steps at the keyframe's own threshold
   double relax_factor_per_step = 1.05; // then the threshold grows by this per step
