@@ -9,7 +9,7 @@ function(servotree_add_bench name)
   target_compile_definitions(${name} PRIVATE SERVOTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(part engine servo sim)
+foreach(part engine servo sim nodes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,6 +1,7 @@
 #include "servotree/servo/ransac_fit.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -64,9 +65,7 @@ int hypothesesNeeded(double w, int sample_size, double confidence, int max_hypot
   return static_cast<int>(std::min<double>(max_hypotheses, std::ceil(n)));
 }
 
-}  // namespace
-
-FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, const RansacParams& params) {
+FitResult fitUntimed(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, const RansacParams& params) {
   const int min_sample = params.dof == FitDof::Full6 ? 3 : 2;
   if (src.cols() != dst.cols()) {
     std::ostringstream m;
@@ -175,6 +174,16 @@ FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& ds
   fit.hypotheses = drawn;
   FitResult result;
   result.fit = std::move(fit);
+  return result;
+}
+
+}  // namespace
+
+FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, const RansacParams& params) {
+  if (!params.on_fit_timed) return fitUntimed(src, dst, params);
+  const auto start = std::chrono::steady_clock::now();
+  FitResult result = fitUntimed(src, dst, params);
+  params.on_fit_timed(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return result;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct RansacParams {
   std::size_t min_points = 32;        // fewer correspondences: no fit
   std::size_t min_inliers = 16;       // fewer inliers for the best hypothesis: no fit
   int refit_iterations = 3;           // refit on inliers until the inlier set stops growing
+  // Told the wall time of every fit in seconds, for benchmarks that split a control step's time
+  // into its parts (bench/nodes); empty: no clock is read.
+  std::function<void(double seconds)> on_fit_timed;
 };
 
 enum class FitFailureReason { InvalidInput, TooFewPoints, DegenerateGeometry, NoConsensus };
