@@ -1,6 +1,7 @@
 // `servotree record`: runs the scripted expert in the simulation and saves the episode as one
 // demonstration folder (docs/demo-format.md), optionally with a video for a person to watch; with
-// --seeds it records a pool of them (record_pool.hpp).
+// --seeds it records a pool of them (record_pool.hpp). In a tower scene the blocks above the one
+// recorded are taken off first, unrecorded.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -94,7 +95,10 @@ int runRecord(const std::vector<std::string>& raw_args) {
                    "failed (nothing saved unless --keep-failed), 2 invalid input.\n"
                    "With --seeds, records a pool: one demo per seed and block in POOL/<object>_<seed>,\n"
                    "listed in POOL/index.json. A rerun keeps the complete demos and records the rest.\n"
-                   "Exit status: 0 every demo present, 1 some expert episode failed, 2 invalid input.");
+                   "Exit status: 0 every demo present, 1 some expert episode failed, 2 invalid input.\n"
+                   "In a tower scene the expert first takes the blocks above the recorded one off\n"
+                   "(unrecorded, each into its hole) and goes back home: the demo shows the block at\n"
+                   "the level where it lies once they are gone.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene name in sim/scenes or a scene file (default shape_sorting)");
   parser.option("--object", &object, "NAME", "block to pick and insert (e.g. square, circle, triangle)");
   parser.option("--seed", &seed_text, "N", "scene seed (default 0)");
@@ -176,6 +180,12 @@ int runRecord(const std::vector<std::string>& raw_args) {
         cv::cvtColor(canvas, canvas, cv::COLOR_RGB2BGR);
         writer.write(canvas);
       };
+    }
+    const std::vector<std::string> above = pool::takeBlocksAboveOffFirst(options, scene, seed, object);
+    if (!above.empty()) {
+      std::cout << "taking off first (unrecorded):";
+      for (const std::string& b : above) std::cout << " " << b;
+      std::cout << "\n" << std::flush;
     }
     const sim::Recording rec = sim::recordExpertEpisode(scene, seed, object, options);
     std::cout << "expert " << (rec.result.success ? "succeeded" : "failed: " + rec.result.failure) << " after "

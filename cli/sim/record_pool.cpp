@@ -22,7 +22,9 @@
 
 #include "command.hpp"
 #include "recording_to_demo.hpp"
+#include "servo_check.hpp"
 #include "servotree/servo/demo.hpp"
+#include "servotree/sim/placement.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "sim_cli_util.hpp"
 
@@ -103,6 +105,37 @@ std::string formatDuration(double seconds) {
 }
 
 double roundMs(double v) { return std::round(v * 1000.0) / 1000.0; }
+
+// Far more than the way back from the box to the home pose takes at the default speed (about
+// 3 s, 60 control periods).
+constexpr int kMaxPeriodsToHome = 400;
+
+// Takes `blocks` off, top first, each into its own hole, then goes back to the pose the episode
+// started at: every demo starts at the scene's home pose, where GoHome brings the live robot
+// before it selects, so first frames compare like with like.
+void takeOff(sim::SimRobot& robot, const std::vector<std::string>& blocks) {
+  const Eigen::Isometry3d T_base_home = robot.world().T_base_tcp();
+  const sim::SequenceResult taken = sim::runSequence(robot, blocks);
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const sim::EpisodeResult& r = taken.results[k];
+    if (!r.success)
+      throw TakeOffFailed("taking " + blocks[k] + " off first: " +
+                          (r.failure.empty() ? std::string("it did not end in its hole") : r.failure));
+  }
+  const robot::CommandResult home = robot.commandTcp(robot::TcpTarget::fullPose(T_base_home));
+  if (!home) throw TakeOffFailed("back to the home pose after the take-off: " + home.error);
+  int periods = 0;
+  const robot::MotionReport report = sim_util::advanceUntilSettled(robot, kMaxPeriodsToHome, periods);
+  if (report.state != robot::MotionState::kReached)
+    throw TakeOffFailed("back to the home pose after the take-off: robot " + std::string(robot::toString(report.state)) +
+                        (report.message.empty() ? "" : ": " + report.message));
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
 
 Json optionalNumber(const std::optional<double>& v) { return v ? Json(roundMs(*v)) : Json(nullptr); }
 
@@ -335,6 +368,28 @@ bool parseObjectList(const std::string& text, const sim::SceneSpec& scene, std::
   return true;
 }
 
+std::vector<std::string> blocksAbove(const sim::SceneSpec& scene, std::uint64_t seed, const std::string& object) {
+  const int target = scene.blockIndex(object);
+  if (scene.placement.mode != sim::PlacementMode::kTower) return {};
+  // One stack: every block whose centre lies higher is on top of this one.
+  const std::vector<Eigen::Isometry3d> poses = sim::drawBlockPoses(scene, seed);
+  std::vector<int> above;
+  for (int b = 0; b < static_cast<int>(poses.size()); ++b)
+    if (poses[b].translation().z() > poses[target].translation().z()) above.push_back(b);
+  std::sort(above.begin(), above.end(),
+            [&poses](int a, int b) { return poses[a].translation().z() > poses[b].translation().z(); });
+  std::vector<std::string> names;
+  for (const int b : above) names.push_back(scene.blocks[b].name);
+  return names;
+}
+
+std::vector<std::string> takeBlocksAboveOffFirst(sim::RecordOptions& options, const sim::SceneSpec& scene,
+                                                 std::uint64_t seed, const std::string& object) {
+  std::vector<std::string> above = blocksAbove(scene, seed, object);
+  if (!above.empty()) options.before_recording = [above](sim::SimRobot& robot) { takeOff(robot, above); };
+  return above;
+}
+
 std::vector<PoolJob> makeJobs(const std::vector<std::uint64_t>& seeds, const std::vector<std::string>& objects) {
   std::vector<PoolJob> jobs;
   for (const std::uint64_t seed : seeds)
@@ -418,6 +473,7 @@ JobResult recordJob(const sim::SceneSpec& scene, const PoolJob& job, const PoolS
     sim::RecordOptions options;
     options.width_px = settings.width_px;
     options.height_px = settings.height_px;
+    takeBlocksAboveOffFirst(options, scene, job.seed, job.object);
     const sim::Recording rec = sim::recordExpertEpisode(scene, job.seed, job.object, options);
     r.frames = rec.frames.size();
     r.sim_time_s = rec.result.sim_time_s;
@@ -429,6 +485,9 @@ JobResult recordJob(const sim::SceneSpec& scene, const PoolJob& job, const PoolS
       r.status = JobStatus::kExpertFailed;
       r.reason = rec.result.failure.empty() ? "the block did not end in its hole" : rec.result.failure;
     }
+  } catch (const TakeOffFailed& e) {
+    r.status = JobStatus::kExpertFailed;
+    r.reason = e.what();
   } catch (const std::exception& e) {
     r.status = JobStatus::kError;
     r.reason = e.what();
@@ -453,6 +512,14 @@ void writeIndex(const fs::path& pool, const PoolSettings& settings, const sim::S
     if (oa != ob) return oa < ob;
     return a.job.name < b.job.name;
   });
+  // An entry carried over from an index written by hand may name a block the scene lacks.
+  auto takenOffFirst = [&scene](const PoolJob& job) {
+    try {
+      return blocksAbove(scene, job.seed, job.object);
+    } catch (const sim::SceneError&) {
+      return std::vector<std::string>{};
+    }
+  };
   std::size_t present = 0, failed = 0, errors = 0, pending = 0;
   Json demos = Json::array();
   for (const IndexEntry& e : entries) {
@@ -465,6 +532,7 @@ void writeIndex(const fs::path& pool, const PoolSettings& settings, const sim::S
     d["name"] = e.job.name;
     d["object"] = e.job.object;
     d["seed"] = e.job.seed;
+    d["taken_off_first"] = takenOffFirst(e.job);
     d["status"] = statusName(r.status);
     d["kept"] = r.kept;
     d["frames"] = r.frames;
@@ -645,9 +713,11 @@ int recordPool(const sim::SceneSpec& scene, const PoolRequest& request) {
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       std::cout << std::left << std::setw(static_cast<int>(name_width)) << jobs[i].name << "  object "
                 << jobs[i].object << ", seed " << jobs[i].seed << ": ";
+      const std::vector<std::string> above = blocksAbove(scene, jobs[i].seed, jobs[i].object);
+      const std::string first = above.empty() ? "" : " after taking off " + joined(above);
       if (results[i].kept) std::cout << "kept (" << results[i].frames << " frames)\n";
-      else if (broken_jobs.count(i)) std::cout << "to record again (the folder does not load)\n";
-      else std::cout << "to record\n";
+      else if (broken_jobs.count(i)) std::cout << "to record again" << first << " (the folder does not load)\n";
+      else std::cout << "to record" << first << "\n";
     }
     std::cout << "pool " << dir.string() << ": " << jobs.size() << " demos, " << kept << " kept, " << todo.size()
               << " to record\n";

@@ -1,14 +1,18 @@
 // Demonstration pools for `servotree record --seeds ... --objects ...`: one expert demonstration
 // per (scene seed, block) in POOL/<object>_<seed>/, an index (POOL/index.json), resuming an
-// interrupted pool, and N worker processes. The single-demo form stays in cmd_record.cpp.
+// interrupted pool, and N worker processes. In a tower scene a job first takes the blocks above
+// its block off (unrecorded), so each demo shows its block at the level where it lies once they
+// are gone. The single-demo form stays in cmd_record.cpp.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "servotree/sim/recorder.hpp"
 #include "servotree/sim/scene.hpp"
 
 namespace servotree::cli::pool {
@@ -31,6 +35,22 @@ struct PoolJob {
 /// Seed-major (every block of the first seed, then the next seed), so that an interrupted pool
 /// holds whole seeds.
 std::vector<PoolJob> makeJobs(const std::vector<std::uint64_t>& seeds, const std::vector<std::string>& objects);
+
+/// The blocks a job's expert takes off first, top first, each into its own hole and unrecorded:
+/// in a tower scene the blocks stacked above `object` at `seed` (from the seeded placement);
+/// none in a scattered scene. Throws sim::SceneError for an unknown block.
+std::vector<std::string> blocksAbove(const sim::SceneSpec& scene, std::uint64_t seed, const std::string& object);
+
+/// Makes a recording with `options` start by taking blocksAbove() off, unrecorded, and going back
+/// to the home pose (options.before_recording); when that fails, the recording throws
+/// TakeOffFailed, naming the block. Returns the blocks, none when there is nothing to take off.
+std::vector<std::string> takeBlocksAboveOffFirst(sim::RecordOptions& options, const sim::SceneSpec& scene,
+                                                 std::uint64_t seed, const std::string& object);
+
+/// The expert failed on a block it was taking off before the recording.
+struct TakeOffFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// What a run of the pool records; the index refuses a run whose settings differ from the pool's.
 struct PoolSettings {
@@ -75,8 +95,9 @@ int removeStaleTemporaries(const std::filesystem::path& pool, const std::string&
 /// Worker w's share of `count` jobs for `workers` workers: every workers-th job from w.
 std::vector<std::size_t> workerShare(std::size_t count, int worker, int workers);
 
-/// Runs the expert for one job and, when it succeeded, saves the demo into pool/<name>. Never
-/// throws: an exception becomes JobStatus::kError with its message.
+/// Runs the expert for one job (after taking off blocksAbove(), then back to the home pose) and,
+/// when it succeeded, saves the demo into pool/<name>. A failed take-off is kExpertFailed saying
+/// which block. Never throws: an exception becomes JobStatus::kError with its message.
 JobResult recordJob(const sim::SceneSpec& scene, const PoolJob& job, const PoolSettings& settings,
                     const std::filesystem::path& pool);
 

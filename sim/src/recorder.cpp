@@ -65,6 +65,7 @@ Recording recordExpertEpisode(const SceneSpec& scene, std::uint64_t seed, const 
   robot_options.render_options = options.render_options;
   robot_options.depth_noise = options.depth_noise;
   SimRobot robot(world, robot_options);
+  if (options.before_recording) options.before_recording(robot);
   Expert expert(robot, object, options.expert);
 
   Recording rec;

@@ -42,6 +42,10 @@ struct RecordOptions {
   double place_mask_radius_m = 0.07;  ///< lid around the hole centre in the insert part's mask
   /// Called after every frame with the robot (e.g. to render the scene camera for a video).
   std::function<void(SimRobot&, const RecordedFrame&)> on_frame;
+  /// Called once on the fresh world before the expert plans and the first frame is taken, to set
+  /// the scene up unrecorded (e.g. take the blocks above the target off a tower); recording
+  /// starts from the state it leaves. An exception it throws leaves recordExpertEpisode.
+  std::function<void(SimRobot&)> before_recording;
 };
 
 struct Recording {

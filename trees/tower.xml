@@ -1,0 +1,53 @@
+<?xml version="1.0"?>
+<!--
+  Tower (the paper's scene permutations): three blocks stacked in an unknown order are taken off
+  one at a time, top first, and each is inserted into its hole. Nothing in the tree knows the
+  order: every step compares the wrist view with the first frame of every demonstration of every
+  block and picks the best (blackboard entry `distance`, reprojection by default). The pool holds
+  per-block demos, each showing one block at the level where it lay once the blocks above it were
+  gone, so the block on top of the live stack finds a demo of its own kind at its own height.
+  A step is the shape-sorting step with re-selection (SortOneBlockReselecting: select, servo the
+  grasp part, grasp, insert, go home; when that fails, Recover searches the table and the step
+  selects again, up to three attempts: the last block often lies where no demo saw one). The
+  tree repeats it while a block is left: one standing on the table (ObjectsOnTable), or a stack,
+  too tall to count as one block, that some demo still matches (AnyDemoMatches).
+  Run it on the simulated Panda (the tower's default pool is recorded once, seeds 0-9):
+    servotree run trees/tower.xml --sim tower --seed 1000
+  or with a pool of your own (each demo first takes the blocks above its block off, unrecorded):
+    servotree record --scene tower --seeds 0-9 --objects all -j 2 --out pools/tower
+    servotree run trees/tower.xml --sim tower --seed 1000 --demos pools/tower
+  A stack 3-5 cm from every demo's stack is lost by the default flow's coarse pass from the
+  home pose; `--flow dis:coarse=medium` finds it (docs/tower.md has the figures).
+-->
+<root BTCPP_format="4" main_tree_to_execute="Tower">
+  <include path="shape_sorting_recovery.xml"/>
+
+  <BehaviorTree ID="Tower">
+    <Sequence>
+      <Script code="steps := 0; sorted := 0; step_failed := false"/>
+      <GoHome/>
+      <Inverter name="until_the_tower_is_gone">
+        <KeepRunningUntilFailure>
+          <Sequence>
+            <ScriptCondition name="steps_left" code="steps &lt; 6"/>
+            <SubTree ID="ABlockIsLeft"/>
+            <Script code="steps += 1"/>
+            <Fallback>
+              <SubTree ID="SortOneBlockReselecting" distance="{distance}" sorted="{sorted}"/>
+              <Script name="note_the_failure" code="step_failed := true"/>
+            </Fallback>
+            <ScriptCondition name="step_succeeded" code="!step_failed"/>
+          </Sequence>
+        </KeepRunningUntilFailure>
+      </Inverter>
+      <ScriptCondition name="every_step_succeeded" code="!step_failed &amp;&amp; sorted &gt; 0"/>
+    </Sequence>
+  </BehaviorTree>
+
+  <BehaviorTree ID="ABlockIsLeft">
+    <Fallback>
+      <ObjectsOnTable name="a_block_stands_on_the_table"/>
+      <AnyDemoMatches name="a_stack_is_left"/>
+    </Fallback>
+  </BehaviorTree>
+</root>
