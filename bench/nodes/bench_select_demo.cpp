@@ -43,6 +43,7 @@ void registerSelectDemoBenchmarks(BenchPool& pool) {
   benchmark::RegisterBenchmark("BM_SelectDemo/reprojection",
                                [&pool](benchmark::State& state) { BM_SelectDemo(state, pool); })
       ->UseRealTime()
+      ->MeasureProcessCPUTime()
       ->Unit(benchmark::kMillisecond);
 }
 

@@ -7,7 +7,7 @@
 
 #include <array>
 #include <chrono>
-#include <ctime>
+#include <optional>
 #include <string>
 
 #include "bench_registry.hpp"
@@ -52,78 +52,58 @@ bool driveTracker(robot::Robot& robot, servo::SequenceTracker& tracker, int max_
   return false;
 }
 
-struct Replay {
-  double seconds = 0.0;      // wall time from planning the part to its end
-  double cpu_seconds = 0.0;  // the process's CPU time over the same span
-  bool done = false;
-};
-
-// Wall and CPU time from construction on: on a loaded machine the CPU time leaves out the time
-// other processes had the core, which the wall time includes.
-class Stopwatch {
- public:
-  Stopwatch() : wall_(std::chrono::steady_clock::now()), cpu_(std::clock()) {}
-  Replay stop(bool done) const {
-    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count(),
-            static_cast<double>(std::clock() - cpu_) / CLOCKS_PER_SEC, done};
-  }
-
- private:
-  std::chrono::steady_clock::time_point wall_;
-  std::clock_t cpu_;
-};
-
 std::string servoTree(const std::string& demo) {
   return std::string(R"(<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T">)") +
          R"(<ServoToFrame demo=")" + demo + R"(" part=")" + kPart + R"("/></BehaviorTree></root>)";
 }
 
-Replay replayDirectly(SimRig& rig, const std::string& demo) {
+// From planning the part (as the node plans it in its first tick) to its end.
+bool replayDirectly(SimRig& rig, const std::string& demo) {
   const nodes::TaskContext& ctx = *rig.context;
-  rig.clock.reset();
-  // Timed from planning the part on, as the node plans it in its first tick.
-  const Stopwatch watch;
   const std::size_t index = *ctx.pool.find(demo);
   // Servo targets read from the demo folder when the tracker reaches them, as the node does.
   servo::SequenceTracker tracker(ctx.pool[index].demo, kPart, *ctx.flow, ctx.sequence,
                                  [&ctx, index](std::size_t frame) { return ctx.pool.target(index, frame); });
-  return watch.stop(driveTracker(*rig.robot, tracker, ctx.max_ticks_per_node));
+  return driveTracker(*rig.robot, tracker, ctx.max_ticks_per_node);
 }
 
-Replay replayThroughNode(SimRig& rig, const std::string& demo) {
-  bt::Tree tree = rig.factory->createTreeFromText(servoTree(demo));
-  rig.clock.reset();
-  const Stopwatch watch;
+bool replayThroughNode(bt::Tree& tree) {
   bt::NodeStatus status;
   do status = tree.tickOnce();
   while (status == bt::NodeStatus::RUNNING);
-  return watch.stop(status == bt::NodeStatus::SUCCESS);
+  return status == bt::NodeStatus::SUCCESS;
 }
 
 void BM_ServoGraspPart(benchmark::State& state, BenchPool& pool, bool through_node) {
-  double wall_s = 0.0, cpu_s = 0.0, untimed_rest_s = 0.0;
+  double wall_s = 0.0, untimed_rest_s = 0.0;
   std::array<double, ShareClock::kShareCount> share_s{};
   long steps = 0;
   bool done = true;
   for (auto _ : state) {
-    SimRig rig(pool.scene(), pool.load(), kSceneSeed);  // the same start every time
+    // Set-up out of both clocks: a fresh world (the same start every time), the demo
+    // SelectDemo picks, the node's tree.
+    state.PauseTiming();
+    SimRig rig(pool.scene(), pool.load(), kSceneSeed);
     const std::string demo = selectDemo(rig);
+    std::optional<bt::Tree> tree;
+    if (through_node) tree = rig.factory->createTreeFromText(servoTree(demo));
     const long steps_before = rig.robot->controlSteps();
-    const Replay r = through_node ? replayThroughNode(rig, demo) : replayDirectly(rig, demo);
-    // The CPU time is the figure: the overhead is a fraction of a percent, and on a shared core
-    // the wall time swings by more than that with what else runs.
-    state.SetIterationTime(r.cpu_seconds);
-    done = done && r.done;
-    wall_s += r.seconds;
-    cpu_s += r.cpu_seconds;
-    untimed_rest_s += r.seconds - rig.clock.timedSeconds();
+    rig.clock.reset();
+    state.ResumeTiming();
+
+    const auto start = std::chrono::steady_clock::now();
+    done = (through_node ? replayThroughNode(*tree) : replayDirectly(rig, demo)) && done;
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(elapsed_s);
+
+    wall_s += elapsed_s;
+    untimed_rest_s += elapsed_s - rig.clock.timedSeconds();
     for (int p = 0; p < ShareClock::kShareCount; ++p) share_s[p] += rig.clock.exclusiveSeconds(static_cast<ShareClock::Share>(p));
     steps += rig.robot->controlSteps() - steps_before;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["steps"] = static_cast<double>(steps) / n;
   state.counters["wall_ms_per_step"] = 1e3 * wall_s / static_cast<double>(steps);
-  state.counters["cpu_ms_per_step"] = 1e3 * cpu_s / static_cast<double>(steps);
   // Wall time outside the robot, the flow and the fits: the tracker's own work plus, through
   // the node, the engine, the node and the driver; the difference between the two variants is
   // the node layer's cost without the swings of rendering, physics and flow in it.
@@ -142,7 +122,10 @@ void registerServoOverheadBenchmarks(BenchPool& pool) {
   for (const bool through_node : {false, true})
     benchmark::RegisterBenchmark(through_node ? "BM_ServoGraspPart/node" : "BM_ServoGraspPart/direct",
                                  [&pool, through_node](benchmark::State& state) { BM_ServoGraspPart(state, pool, through_node); })
-        ->UseManualTime()
+        ->UseManualTime()  // the wall time of the replay alone
+        // The CPU column then holds the process's CPU time of the replays alone: on a shared
+        // core it leaves out the time other processes had it, which the wall time includes.
+        ->MeasureProcessCPUTime()
         ->Iterations(3)
         ->Unit(benchmark::kMillisecond);
 }

@@ -7,7 +7,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,15 +45,13 @@ void BM_SortingEpisode(benchmark::State& state, BenchPool& pool, const EpisodeSe
   bt::Tree tree = rig.factory->createTree(rig.factory->mainTreeId(), blackboard);
 
   bt::NodeStatus status = bt::NodeStatus::IDLE;
-  double episode_s = 0.0, cpu_s = 0.0;
+  double episode_s = 0.0;
   for (auto _ : state) {
     rig.clock.reset();
     const auto start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
     do status = tree.tickOnce();
     while (status == bt::NodeStatus::RUNNING);
     episode_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     state.SetIterationTime(episode_s);
   }
   const ShareClock& clock = rig.clock;
@@ -67,8 +64,6 @@ void BM_SortingEpisode(benchmark::State& state, BenchPool& pool, const EpisodeSe
   state.counters["other_pct"] = 100.0 * (episode_s - clock.timedSeconds()) / episode_s;
   // SelectDemo's ticks with the rendering and flow inside them.
   state.counters["selection_incl_pct"] = 100.0 * clock.inclusiveSeconds(ShareClock::kRanking) / episode_s;
-  // Less than the wall time when other processes shared the core.
-  state.counters["cpu_s"] = cpu_s;
   state.counters["control_steps"] = static_cast<double>(rig.robot->controlSteps());
   state.counters["frames"] = static_cast<double>(rig.robot->observations());
   state.counters["sim_s"] = rig.world->time();
@@ -87,7 +82,8 @@ void registerSortingEpisodeBenchmarks(BenchPool& pool) {
                                  [&pool, &episodes, next](benchmark::State& state) {
                                    BM_SortingEpisode(state, pool, episodes, *next);
                                  })
-        ->UseManualTime()
+        ->UseManualTime()          // the episode's wall time
+        ->MeasureProcessCPUTime()  // and its CPU time, less when other processes shared the core
         ->Iterations(1)
         ->Repetitions(static_cast<int>(episodes.seeds.size()))
         ->Unit(benchmark::kSecond);
