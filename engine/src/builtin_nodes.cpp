@@ -18,6 +18,7 @@
 #include "servotree/bt/controls/sequence_node.hpp"
 #include "servotree/bt/controls/sequence_with_memory_node.hpp"
 #include "servotree/bt/controls/switch_node.hpp"
+#include "servotree/bt/controls/try_catch_node.hpp"
 #include "servotree/bt/controls/while_do_else_node.hpp"
 #include "servotree/bt/decorators/delay_node.hpp"
 #include "servotree/bt/decorators/force_failure_node.hpp"
@@ -52,6 +53,7 @@ void registerBuiltinNodes(BehaviorTreeFactory& factory) {
   factory.registerNodeType<SwitchNode<4>>("Switch4");
   factory.registerNodeType<SwitchNode<5>>("Switch5");
   factory.registerNodeType<SwitchNode<6>>("Switch6");
+  factory.registerNodeType<TryCatchNode>("TryCatch");
 
   factory.registerNodeType<InverterNode>("Inverter");
   factory.registerNodeType<ForceSuccessNode>("ForceSuccess");

@@ -134,7 +134,7 @@ TEST_F(Actions, BuiltinNodes_AreRegisteredUnderBehaviorTreeCppIds) {
   for (const char* id :
        {"Sequence", "AsyncSequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "AsyncFallback",
         "ReactiveFallback", "Parallel", "ParallelAll", "IfThenElse", "WhileDoElse", "Switch2", "Switch3", "Switch4",
-        "Switch5", "Switch6", "Inverter", "ForceSuccess", "ForceFailure", "Repeat", "RetryUntilSuccessful",
+        "Switch5", "Switch6", "TryCatch", "Inverter", "ForceSuccess", "ForceFailure", "Repeat", "RetryUntilSuccessful",
         "KeepRunningUntilFailure", "Timeout", "Delay", "RunOnce", "Precondition", "SkipUnlessUpdated",
         "WaitValueUpdate", "AlwaysSuccess", "AlwaysFailure", "Sleep", "SetBlackboard", "UnsetBlackboard", "Script",
         "ScriptCondition", "WasEntryUpdated"}) {
@@ -151,6 +151,7 @@ TEST_F(Actions, BuiltinNodes_DeclareBehaviorTreeCppPortsAndDefaults) {
   EXPECT_EQ(port("Parallel", "failure_count").defaultValue().value_or(""), "1");
   EXPECT_EQ(port("ParallelAll", "max_failures").defaultValue().value_or(""), "1");
   EXPECT_EQ(port("RunOnce", "then_skip").defaultValue().value_or(""), "true");
+  EXPECT_EQ(port("TryCatch", "catch_on_halt").defaultValue().value_or(""), "false");
   EXPECT_EQ(port("Precondition", "else").defaultValue().value_or(""), "FAILURE");
   EXPECT_FALSE(port("Repeat", "num_cycles").defaultValue());
   EXPECT_TRUE(port("Timeout", "msec").type() == typeid(unsigned));
