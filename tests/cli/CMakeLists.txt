@@ -1,5 +1,15 @@
 # End-to-end tests of the `servotree` command on the shipped trees and examples.
-servotree_add_test(test_cli SOURCES test_cli_run.cpp test_cli_errors.cpp test_cli_nodes.cpp LIBS servotree::engine)
+set(cli_tests test_cli_run.cpp test_cli_errors.cpp test_cli_nodes.cpp)
+set(cli_test_libs servotree::engine)
+# `run --groot2` is watched by a ZeroMQ client of the test's own, which reads the tree as XML.
+if(SERVOTREE_HAVE_ZMQ)
+  find_package(cppzmq REQUIRED)  # its target is local to the folder that finds it
+  list(APPEND cli_tests test_cli_groot2.cpp)
+  list(APPEND cli_test_libs cppzmq ${TINYXML2_LIBRARY})
+endif()
+servotree_add_test(test_cli SOURCES ${cli_tests} LIBS ${cli_test_libs})
+# The Groot2 client the publisher's own test uses.
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
 target_compile_definitions(test_cli PRIVATE
   SERVOTREE_EXE="$<TARGET_FILE:servotree>"
   SERVOTREE_EXAMPLE_PLUGIN="$<TARGET_FILE:custom_nodes>")

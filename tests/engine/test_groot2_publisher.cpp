@@ -9,46 +9,19 @@
 #include <string>
 #include <vector>
 #include <zmq.hpp>
-#include <zmq_addon.hpp>
 
+#include "groot2_test_client.hpp"
 #include "servotree/bt/loggers/groot2_publisher.hpp"
 #include "test_helpers.hpp"
 
 namespace servotree::bt {
 namespace {
 
+using groot2_tests::Groot2Client;
+using groot2_tests::header;
+using groot2_tests::statusesOf;
 using testing::CountingAction;
 using testing::NodeTest;
-
-/// A request header as Groot2 writes it: protocol 2, type, id (little-endian u32).
-std::string header(char type, std::uint32_t id) {
-  std::string out{char(2), type};
-  for (int shift = 0; shift < 32; shift += 8) out.push_back(char((id >> shift) & 0xFF));
-  return out;
-}
-
-class Groot2Client {
- public:
-  explicit Groot2Client(unsigned port) : socket_(context_, zmq::socket_type::req) {
-    socket_.set(zmq::sockopt::linger, 0);
-    socket_.set(zmq::sockopt::rcvtimeo, 5000);  // a hang fails the test instead of blocking it
-    socket_.connect("tcp://127.0.0.1:" + std::to_string(port));
-  }
-  std::vector<std::string> request(const std::vector<std::string>& parts) {
-    std::vector<zmq::const_buffer> buffers;
-    for (const auto& part : parts) buffers.push_back(zmq::buffer(part));
-    zmq::send_multipart(socket_, buffers);
-    std::vector<zmq::message_t> reply;
-    if (!zmq::recv_multipart(socket_, std::back_inserter(reply))) return {};
-    std::vector<std::string> out;
-    for (const auto& part : reply) out.push_back(part.to_string());
-    return out;
-  }
-
- private:
-  zmq::context_t context_;
-  zmq::socket_t socket_;
-};
 
 /// The reply header must echo protocol, type and id, then carry a 16-byte tree id.
 void expectReplyHeader(const std::string& reply, char type, std::uint32_t id) {
@@ -68,13 +41,6 @@ class Groot2Publishing : public NodeTest {
       }
     }
     throw std::runtime_error("no free port pair for the publisher");
-  }
-
-  static std::map<std::uint16_t, std::uint8_t> statuses(const std::string& buffer) {
-    std::map<std::uint16_t, std::uint8_t> out;
-    for (std::size_t i = 0; i + 3 <= buffer.size(); i += 3)
-      out[std::uint16_t(std::uint8_t(buffer[i]) | std::uint8_t(buffer[i + 1]) << 8)] = std::uint8_t(buffer[i + 2]);
-    return out;
   }
 };
 
@@ -120,18 +86,18 @@ TEST_F(Groot2Publishing, StatusReplyFollowsATickingTree) {
   ASSERT_EQ(reply.size(), 2u);
   expectReplyHeader(reply[0], 'S', 1);
   ASSERT_EQ(reply[1].size(), 3 * tree.nodeCount());
-  EXPECT_EQ(statuses(reply[1]).at(uid_of("work")), 0);  // IDLE
+  EXPECT_EQ(statusesOf(reply[1]).at(uid_of("work")), 0);  // IDLE
 
   ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::RUNNING);
   reply = client.request({header('S', 2)});
-  EXPECT_EQ(statuses(reply[1]).at(uid_of("seq")), 1);  // RUNNING
-  EXPECT_EQ(statuses(reply[1]).at(uid_of("work")), 1);
+  EXPECT_EQ(statusesOf(reply[1]).at(uid_of("seq")), 1);  // RUNNING
+  EXPECT_EQ(statusesOf(reply[1]).at(uid_of("work")), 1);
 
   ASSERT_EQ(tree.tickExactlyOnce(), NodeStatus::SUCCESS);
   // Finished nodes are reset: back to IDLE from SUCCESS is 10 + 2, so Groot2 can show the result.
   reply = client.request({header('S', 3)});
-  EXPECT_EQ(statuses(reply[1]).at(uid_of("seq")), 12);  // the tree resets a root that finished
-  EXPECT_EQ(statuses(reply[1]).at(uid_of("work")), 12);
+  EXPECT_EQ(statusesOf(reply[1]).at(uid_of("seq")), 12);  // the tree resets a root that finished
+  EXPECT_EQ(statusesOf(reply[1]).at(uid_of("work")), 12);
 }
 
 TEST_F(Groot2Publishing, BlackboardReplyIsMessagePackOfTheNamedInstances) {
