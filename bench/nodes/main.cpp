@@ -32,7 +32,7 @@ constexpr const char* kUsage =
     "              reuse it.\n"
     "\n"
     "The figures are for one core: LP_NUM_THREADS=0 taskset -c N bench_nodes (llvmpipe then\n"
-    "renders in the calling thread). All benchmarks: about 3-4 minutes.\n"
+    "renders in the calling thread). All benchmarks: about 2.5 minutes.\n"
     "Compare the two servo variants in one run with --benchmark_enable_random_interleaving=true.\n"
     "\n";
 
