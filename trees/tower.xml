@@ -9,8 +9,10 @@
   A step is the shape-sorting step with re-selection (SortOneBlockReselecting: select, servo the
   grasp part, grasp, insert, go home; when that fails, Recover searches the table and the step
   selects again, up to three attempts: the last block often lies where no demo saw one). The
-  tree repeats it while a block is left: one standing on the table (ObjectsOnTable), or a stack,
-  too tall to count as one block, that some demo still matches (AnyDemoMatches).
+  tree repeats it until the three blocks are sorted, while a block is seen: one standing on the
+  table (ObjectsOnTable), or a stack, too tall to count as one block, that some demo still
+  matches (AnyDemoMatches). It succeeds only when all three were sorted: a stack no demo matches
+  looks like an empty table to both checks, and stopping there is not a finished job.
   Run it on the simulated Panda (the tower's default pool is recorded once, seeds 0-9):
     servotree run trees/tower.xml --sim tower --seed 1000
   or with a pool of your own (each demo first takes the blocks above its block off, unrecorded):
@@ -24,14 +26,13 @@
 
   <BehaviorTree ID="Tower">
     <Sequence>
-      <Script code="steps := 0; sorted := 0; step_failed := false"/>
+      <Script code="sorted := 0; step_failed := false"/>
       <GoHome/>
       <Inverter name="until_the_tower_is_gone">
         <KeepRunningUntilFailure>
           <Sequence>
-            <ScriptCondition name="steps_left" code="steps &lt; 6"/>
-            <SubTree ID="ABlockIsLeft"/>
-            <Script code="steps += 1"/>
+            <ScriptCondition name="blocks_left" code="sorted &lt; 3"/>
+            <SubTree ID="ABlockIsSeen"/>
             <Fallback>
               <SubTree ID="SortOneBlockReselecting" distance="{distance}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
@@ -40,14 +41,14 @@
           </Sequence>
         </KeepRunningUntilFailure>
       </Inverter>
-      <ScriptCondition name="every_step_succeeded" code="!step_failed &amp;&amp; sorted &gt; 0"/>
+      <ScriptCondition name="all_three_blocks_sorted" code="!step_failed &amp;&amp; sorted == 3"/>
     </Sequence>
   </BehaviorTree>
 
-  <BehaviorTree ID="ABlockIsLeft">
+  <BehaviorTree ID="ABlockIsSeen">
     <Fallback>
       <ObjectsOnTable name="a_block_stands_on_the_table"/>
-      <AnyDemoMatches name="a_stack_is_left"/>
+      <AnyDemoMatches name="a_stack_is_seen"/>
     </Fallback>
   </BehaviorTree>
 </root>

@@ -88,6 +88,32 @@ TEST(RunTower, EachDemoGraspsItsBlockAtItsLevelAfterTheBlocksAboveAreTakenOff) {
   }
 }
 
+// The single-demo form does the same, and a dry run of a pool says what each job takes off.
+TEST(RunTower, RecordingACoveredBlockTakesTheBlocksAboveOffFirst) {
+  const std::string seed = std::to_string(kSeed);
+  const fs::path out = scratch("square_single");
+  fs::remove_all(out);
+  const CliRun single = servotree::test::runCli("record --scene tower --object square --seed " + seed + " --out '" +
+                                                out.string() + "'");
+  ASSERT_EQ(single.status, 0) << single.output;
+  EXPECT_NE(single.output.find("taking off first (unrecorded): circle triangle"), std::string::npos) << single.output;
+  const auto demo = servotree::servo::loadDemonstrationManifest(out);
+  EXPECT_EQ(demo.target_object, "square");
+  // The bottom block of the tower: grasped half a block above the table.
+  EXPECT_NEAR(graspHeightM(demo), kBlockHeightM / 2, 0.005);
+
+  const CliRun dry = servotree::test::runCli("record --scene tower --seeds " + seed + " --objects all --dry-run --out '" +
+                                             scratch("dry_run_pool").string() + "'");
+  ASSERT_EQ(dry.status, 0) << dry.output;
+  EXPECT_NE(dry.output.find("circle, seed " + seed + ": to record\n"), std::string::npos) << dry.output;
+  EXPECT_NE(dry.output.find("triangle, seed " + seed + ": to record after taking off circle\n"), std::string::npos)
+      << dry.output;
+  EXPECT_NE(dry.output.find("square, seed " + seed + ": to record after taking off circle, triangle\n"),
+            std::string::npos)
+      << dry.output;
+  EXPECT_FALSE(fs::exists(scratch("dry_run_pool")));
+}
+
 // With the per-block demos of this very tower in the pool, the tree must take the blocks off in
 // the order they lie, top first, and insert each into its hole.
 TEST(RunTower, TowerTreeUnstacksTheTowerTopFirst) {
