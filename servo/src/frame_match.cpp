@@ -104,17 +104,17 @@ std::optional<ObjectLocation> usableLocation(const DemoKeyframe& demo, const cv:
   return moved ? found : std::nullopt;
 }
 
-// Mean RGB L2 distance between the demo's object pixels (the confirmed ones when checked) and
-// the live pixels the flow carries them to; infinite when none lands in the live image.
-double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, const DemoLiveFlow& f) {
+}  // namespace
+
+double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, const cv::Mat& flow, const cv::Mat& valid) {
   if (demo.view.rgb.empty()) return 0.0;
   double sum = 0.0;
   int n = 0;
   const cv::Rect box = cv::boundingRect(demo.mask);
   for (int v = box.y; v < box.y + box.height; ++v)
     for (int u = box.x; u < box.x + box.width; ++u) {
-      if (!demo.mask.at<std::uint8_t>(v, u) || (!f.valid.empty() && !f.valid.at<std::uint8_t>(v, u))) continue;
-      const cv::Vec2f d = f.flow.at<cv::Vec2f>(v, u);
+      if (!demo.mask.at<std::uint8_t>(v, u) || (!valid.empty() && !valid.at<std::uint8_t>(v, u))) continue;
+      const cv::Vec2f d = flow.at<cv::Vec2f>(v, u);
       const int x = static_cast<int>(std::lround(u + d[0])), y = static_cast<int>(std::lround(v + d[1]));
       if (x < 0 || y < 0 || x >= live_rgb.cols || y >= live_rgb.rows) continue;
       const cv::Vec3b a = demo.view.rgb.at<cv::Vec3b>(v, u), b = live_rgb.at<cv::Vec3b>(y, x);
@@ -124,8 +124,6 @@ double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, co
     }
   return n > 0 ? sum / n : HUGE_VAL;
 }
-
-}  // namespace
 
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params) {
@@ -137,13 +135,13 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   if (!params.locate_when_lost || params.locate_object) return plain;
   // Lost: the check confirms too little, or what it confirms is another surface (the table
   // where the demo saw the block: consistent flow, wrong colours).
-  const double plain_error = followedColourError(demo, live_rgb, plain);
+  const double plain_error = followedColourError(demo, live_rgb, plain.flow, plain.valid);
   if (!plain.consistency_dropped && plain_error <= params.lost_colour_error) return plain;
   const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params);
   if (!where) return plain;
   int confirmed_located = 0;
   DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where, &confirmed_located);
-  const double located_error = followedColourError(demo, live_rgb, located);
+  const double located_error = followedColourError(demo, live_rgb, located.flow, located.valid);
   const bool located_lost = located.consistency_dropped || located_error > params.lost_colour_error;
   return !located_lost || located_error < plain_error ? located : plain;
 }

@@ -136,59 +136,79 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
     checkLearnedNetwork(*params.mlp);
   }
   const std::vector<std::size_t> kept = filterCandidates(demos, params.filter);
-  Ranking ranking;
   const bool needs_fit = params.distance == DistanceKind::PointQuality || params.distance == DistanceKind::ColourQuality ||
                          params.distance == DistanceKind::Learned;
   const bool needs_reprojection = params.distance == DistanceKind::Reprojection || params.distance == DistanceKind::Learned;
 
   const cv::Mat live_gray = params.distance == DistanceKind::Random ? cv::Mat() : flowInputGray(live.rgb);
-  for (const std::size_t i : kept) {
-    const DemoSetEntry& entry = demos[i];
-    CandidateScore c;
-    c.index = i;
-    c.frame = params.filter.part.empty() ? 0 : *demos.partStart(i, params.filter.part);
-    c.name = entry.demo.name;
-    if (params.distance == DistanceKind::Random) {
-      c.score = randomScore(params.random_seed, params.random_draw, i);  // the baseline ignores the images
-      ranking.candidates.push_back(std::move(c));
-      continue;
-    }
-    const DemoKeyframe target = demos.target(i, c.frame);
-    FrameMatch match;
-    if (needs_fit) {
-      match = matchFrame(target, live, flow, params.match);
-    } else {
-      match.flow = demoToLiveFlow(target, target.gray, live.rgb, live_gray, flow, params.match).flow;
-    }
-    if (needs_fit) {
-      c.point_quality = pointQualityDistance(match, params.outlier_m);
-      c.colour_quality = colourQualityDistance(match, params.outlier_m);
-    }
-    if (needs_reprojection)
-      c.reprojection = reprojectionDistance(target, live, match.flow, params.keep_diagnostics ? &c.reprojection_image : nullptr);
-    switch (params.distance) {
-      case DistanceKind::PointQuality:
-        c.score = c.point_quality.value;
-        c.note = c.point_quality.note;
-        break;
-      case DistanceKind::ColourQuality:
-        c.score = c.colour_quality.value;
-        c.note = c.colour_quality.note;
-        break;
-      case DistanceKind::Reprojection:
-        c.score = c.reprojection.value;
-        c.note = c.reprojection.note;
-        break;
-      case DistanceKind::Learned: {
-        const Eigen::Vector3d x = learnedInputs(c.point_quality, c.colour_quality, c.reprojection, params.outlier_m);
-        c.score = 1.0 - params.mlp->predict(Eigen::VectorXd(x));
-        break;
+  // One pass over the candidates with these match parameters; `all_lost` says whether every
+  // candidate's flow was lost (followedColourError above lost_colour_error, or the check dropped).
+  const auto rankWith = [&](const MatchParams& match_params, bool& all_lost) {
+    all_lost = true;
+    Ranking ranking;
+    for (const std::size_t i : kept) {
+      const DemoSetEntry& entry = demos[i];
+      CandidateScore c;
+      c.index = i;
+      c.frame = params.filter.part.empty() ? 0 : *demos.partStart(i, params.filter.part);
+      c.name = entry.demo.name;
+      if (params.distance == DistanceKind::Random) {
+        c.score = randomScore(params.random_seed, params.random_draw, i);  // the baseline ignores the images
+        ranking.candidates.push_back(std::move(c));
+        continue;
       }
-      case DistanceKind::Random: break;
+      const DemoKeyframe target = demos.target(i, c.frame);
+      FrameMatch match;
+      if (needs_fit) {
+        match = matchFrame(target, live, flow, match_params);
+      } else {
+        const DemoLiveFlow f = demoToLiveFlow(target, target.gray, live.rgb, live_gray, flow, match_params);
+        match.flow = f.flow;
+        match.flow_valid = f.valid;
+        match.consistency_dropped = f.consistency_dropped;
+      }
+      all_lost = all_lost && (match.consistency_dropped ||
+                              followedColourError(target, live.rgb, match.flow, match.flow_valid) > match_params.lost_colour_error);
+      if (needs_fit) {
+        c.point_quality = pointQualityDistance(match, params.outlier_m);
+        c.colour_quality = colourQualityDistance(match, params.outlier_m);
+      }
+      if (needs_reprojection)
+        c.reprojection = reprojectionDistance(target, live, match.flow, params.keep_diagnostics ? &c.reprojection_image : nullptr);
+      switch (params.distance) {
+        case DistanceKind::PointQuality:
+          c.score = c.point_quality.value;
+          c.note = c.point_quality.note;
+          break;
+        case DistanceKind::ColourQuality:
+          c.score = c.colour_quality.value;
+          c.note = c.colour_quality.note;
+          break;
+        case DistanceKind::Reprojection:
+          c.score = c.reprojection.value;
+          c.note = c.reprojection.note;
+          break;
+        case DistanceKind::Learned: {
+          const Eigen::Vector3d x = learnedInputs(c.point_quality, c.colour_quality, c.reprojection, params.outlier_m);
+          c.score = 1.0 - params.mlp->predict(Eigen::VectorXd(x));
+          break;
+        }
+        case DistanceKind::Random: break;
+      }
+      if (params.keep_diagnostics) c.match = std::move(match);
+      ranking.candidates.push_back(std::move(c));
     }
-    if (params.keep_diagnostics) c.match = std::move(match);
-    ranking.candidates.push_back(std::move(c));
-  }
+    return ranking;
+  };
+  // Candidates are compared as their flow finds them; only when every one is lost (no demo
+  // shows its block near where the live view does) are they compared again after locating
+  // their objects (locate_when_lost), which costs a template search per candidate.
+  MatchParams plain = params.match;
+  plain.locate_when_lost = false;
+  bool all_lost = false;
+  Ranking ranking = rankWith(plain, all_lost);
+  if (all_lost && params.match.locate_when_lost && params.distance != DistanceKind::Random)
+    ranking = rankWith(params.match, all_lost);
   for (std::size_t k = 0; k < ranking.candidates.size(); ++k) {
     const double score = ranking.candidates[k].score;
     if (score < std::numeric_limits<double>::infinity() && (!ranking.best || score < ranking.candidates[*ranking.best].score))

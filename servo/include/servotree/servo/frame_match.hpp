@@ -87,6 +87,12 @@ struct DemoLiveFlow {
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params);
 
+// Mean RGB L2 distance (0..441) between the demo's object pixels (those `valid` confirms, when
+// given) and the live pixels the demo -> live flow carries them to; infinite when none lands in
+// the live image. Above MatchParams::lost_colour_error the flow counts as lost.
+double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, const cv::Mat& flow,
+                           const cv::Mat& valid = cv::Mat());
+
 // Throws std::invalid_argument if the live observation's images do not match its intrinsics or
 // the demo's image size.
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,

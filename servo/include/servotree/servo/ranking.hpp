@@ -68,7 +68,16 @@ struct SelectionParams {
   const Mlp* mlp = nullptr;           // the learned distance's network (see checkLearnedNetwork)
   bool keep_diagnostics = true;       // keep flow, match and reprojection image per candidate
 
-  SelectionParams() { match.ransac.dof = FitDof::XyzYaw; }
+  // When every candidate's flow is lost (MatchParams::locate_when_lost: no demo shows its object
+  // near where the live view does), all are compared again after locating their objects, as the
+  // servo then follows them: without it, a scene where every demo of a block lay centimetres
+  // off scored them all worse than the demos of a block no longer on the table (shape sorting,
+  // development scenes). When some are not lost, the plain pass stands: it prefers demos that
+  // need the least motion, and costs no template search.
+  SelectionParams() {
+    match.ransac.dof = FitDof::XyzYaw;
+    match.locate_when_lost = true;
+  }
 };
 
 struct CandidateScore {
