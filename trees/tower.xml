@@ -5,7 +5,8 @@
   order: every step compares the wrist view with the first frame of every demonstration of every
   block and picks the best (blackboard entry `distance`, reprojection by default). The pool holds
   per-block demos, each showing one block at the level where it lay once the blocks above it were
-  gone, so the block on top of the live stack finds a demo of its own kind at its own height.
+  gone, so the block on top of the live stack finds a demo of its kind that saw it near where it
+  lies (a demo of another level often fits best: the servo makes up the height).
   A step is the shape-sorting step with re-selection (SortOneBlockReselecting: select, servo the
   grasp part, grasp, insert, go home; when that fails, Recover searches the table and the step
   selects again, up to three attempts: the last block often lies where no demo saw one). The
@@ -18,8 +19,8 @@
   or with a pool of your own (each demo first takes the blocks above its block off, unrecorded):
     servotree record --scene tower --seeds 0-9 --objects all -j 2 --out pools/tower
     servotree run trees/tower.xml --sim tower --seed 1000 --demos pools/tower
-  A stack 3-5 cm from every demo's stack is lost by the default flow's coarse pass from the
-  home pose; `--flow dis:coarse=medium` finds it (docs/tower.md has the figures).
+  Measured over the six stacking orders (seeds 1000-1119): all three blocks inserted in 116 of
+  120 towers; every failure a stack no demo matched at the home pose (docs/tower.md).
 -->
 <root BTCPP_format="4" main_tree_to_execute="Tower">
   <include path="shape_sorting_recovery.xml"/>
