@@ -19,8 +19,8 @@
   or with a pool of your own (each demo first takes the blocks above its block off, unrecorded):
     servotree record --scene tower --seeds 0-9 --objects all -j 2 --out pools/tower
     servotree run trees/tower.xml --sim tower --seed 1000 --demos pools/tower
-  Measured over the six stacking orders (seeds 1000-1119): all three blocks inserted in 116 of
-  120 towers; every failure a stack no demo matched at the home pose (docs/tower.md).
+  Measured over the six stacking orders (seeds 1000-1119): all three blocks inserted in 119 of
+  120 towers; the failure a stack no demo matched at the home pose (docs/tower.md).
 -->
 <root BTCPP_format="4" main_tree_to_execute="Tower">
   <include path="shape_sorting_recovery.xml"/>
