@@ -54,14 +54,12 @@ cv::Mat consistencyMask(const DemoKeyframe& demo, const cv::Mat& demo_gray, cons
 // Flow and consistency from the demo to `live_input` (the live grey image, maybe moved back by
 // an object location); the check dropped when it confirms too little.
 DemoLiveFlow flowTo(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_input, OpticalFlow& flow,
-                    const MatchParams& params, int* confirmed) {
+                    const MatchParams& params) {
   DemoLiveFlow out;
   out.flow = regionFlow(demo_gray, demo.mask, live_input, flow, params);
-  *confirmed = 0;
   if (!params.check_consistency) return out;
   out.valid = consistencyMask(demo, demo_gray, live_input, out.flow, flow, params);
-  *confirmed = cv::countNonZero(out.valid & demo.mask);
-  if (*confirmed < params.consistency_min_fraction * cv::countNonZero(demo.mask)) {
+  if (cv::countNonZero(out.valid & demo.mask) < params.consistency_min_fraction * cv::countNonZero(demo.mask)) {
     out.valid.release();
     out.consistency_dropped = true;
   }
@@ -71,12 +69,11 @@ DemoLiveFlow flowTo(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv
 // The flow to the live image moved back by `where` (so the object sits about where the demo saw
 // it), turned into demo -> live flow: live pixel = where.demo_to_live * (p + flow(p)).
 DemoLiveFlow flowFromLocation(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_gray,
-                              OpticalFlow& flow, const MatchParams& params, const ObjectLocation& where,
-                              int* confirmed) {
+                              OpticalFlow& flow, const MatchParams& params, const ObjectLocation& where) {
   cv::Mat moved_back;
   cv::warpAffine(live_gray, moved_back, cv::Mat(where.demo_to_live), live_gray.size(),
                  cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
-  DemoLiveFlow out = flowTo(demo, demo_gray, moved_back, flow, params, confirmed);
+  DemoLiveFlow out = flowTo(demo, demo_gray, moved_back, flow, params);
   const cv::Matx23d& A = where.demo_to_live;
   for (int v = 0; v < out.flow.rows; ++v) {
     cv::Vec2f* f = out.flow.ptr<cv::Vec2f>(v);
@@ -127,11 +124,10 @@ double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, co
 
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params) {
-  int confirmed = 0;
   if (params.locate_object)
     if (const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params))
-      return flowFromLocation(demo, demo_gray, live_gray, flow, params, *where, &confirmed);
-  DemoLiveFlow plain = flowTo(demo, demo_gray, live_gray, flow, params, &confirmed);
+      return flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
+  DemoLiveFlow plain = flowTo(demo, demo_gray, live_gray, flow, params);
   if (!params.locate_when_lost || params.locate_object) return plain;
   // Lost: the check confirms too little, or what it confirms is another surface (the table
   // where the demo saw the block: consistent flow, wrong colours).
@@ -139,8 +135,7 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   if (!plain.consistency_dropped && plain_error <= params.lost_colour_error) return plain;
   const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params);
   if (!where) return plain;
-  int confirmed_located = 0;
-  DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where, &confirmed_located);
+  DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
   const double located_error = followedColourError(demo, live_rgb, located.flow, located.valid);
   const bool located_lost = located.consistency_dropped || located_error > params.lost_colour_error;
   return !located_lost || located_error < plain_error ? located : plain;
