@@ -39,7 +39,10 @@ std::vector<Eigen::Isometry3d> drawBlockPoses(const SceneSpec& s, std::uint64_t 
     double z = 0;
     for (int i : order) {
       const double yaw = rng.uniform(p.yaw_range_rad[0], p.yaw_range_rad[1]);
-      poses[i] = pose(x, y, z + s.blocks[i].height_m / 2 + gap_m, yaw);
+      // Stacked by hand: each block a few millimetres off the common axis.
+      const double dx = rng.uniform(-p.tower_offset_m, p.tower_offset_m);
+      const double dy = rng.uniform(-p.tower_offset_m, p.tower_offset_m);
+      poses[i] = pose(x + dx, y + dy, z + s.blocks[i].height_m / 2 + gap_m, yaw);
       z += s.blocks[i].height_m + gap_m;
     }
     return poses;

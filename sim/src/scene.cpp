@@ -1,7 +1,10 @@
 #include "servotree/sim/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -9,6 +12,22 @@ namespace servotree::sim {
 namespace {
 
 using nlohmann::json;
+
+// Levenshtein distance: how many one-character edits turn a into b.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t k = 0; k <= b.size(); ++k) row[k] = k;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t k = 1; k <= b.size(); ++k) {
+      const std::size_t up = row[k];
+      row[k] = std::min({row[k] + 1, row[k - 1] + 1, diagonal + (a[i - 1] == b[k - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
 
 // Reads fields of one JSON object, naming "file: path.field" in every error.
 class Reader {
@@ -25,6 +44,39 @@ class Reader {
   }
 
   bool has(const char* f) const { return j_.contains(f); }
+
+  /// Fails on a field not in `known`, suggesting the nearest known name: a misspelt field
+  /// would otherwise be ignored silently and its default used.
+  void only(std::initializer_list<const char*> known) const {
+    for (const auto& item : j_.items()) {
+      const std::string& key = item.key();
+      std::string best;
+      std::size_t best_distance = std::string::npos;
+      bool found = false;
+      for (const char* k : known) {
+        if (key == k) {
+          found = true;
+          break;
+        }
+        const std::size_t d = editDistance(key, k);
+        if (d < best_distance) {
+          best_distance = d;
+          best = k;
+        }
+      }
+      if (found) continue;
+      std::string what = "unknown field";
+      // Only a near miss (a typo, not a different word) earns a suggestion.
+      if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 3))
+        what += " (did you mean '" + best + "'?)";
+      else {
+        what += " (known:";
+        for (const char* k : known) what += std::string(" ") + k;
+        what += ")";
+      }
+      fail(key, what);
+    }
+  }
   const json& raw(const char* f) const { return j_.at(f); }
   std::string childPath(const std::string& f) const { return path_.empty() ? f : path_ + "." + f; }
   const std::string& source() const { return source_; }
@@ -100,6 +152,7 @@ Eigen::Vector3d color(const Reader& r, const char* f, const Eigen::Vector3d& fal
 }
 
 Material material(const Reader& r, const Material& fallback) {
+  r.only({"color", "texture", "texture_scale_m", "texture_contrast"});
   Material m = fallback;
   m.color = color(r, "color", fallback.color);
   const std::string tex = r.text("texture", "");
@@ -130,6 +183,38 @@ void eachObject(const Reader& parent, const json& root, const char* field, F&& f
     f(Reader(arr[i], parent.source(), parent.childPath(field) + "[" + std::to_string(i) + "]"));
 }
 
+// Smallest gap (metres) a block needs around it to pass a hole: below this it jams in practice,
+// and a zero-clearance hole is a scene mistake, not a press fit.
+constexpr double kMinFitGap_m = 0.0002;
+
+// Signed distance of a footprint vertex inside a convex polygon: the smallest distance to an
+// edge line, negative outside.
+double insideDistance(const Polygon2& poly, const Eigen::Vector2d& x) {
+  double d = INFINITY;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d e = (poly[(i + 1) % poly.size()] - poly[i]).normalized();
+    d = std::min(d, e.x() * (x.y() - poly[i].y()) - e.y() * (x.x() - poly[i].x()));
+  }
+  return d;
+}
+
+// The widest gap between a block's footprint and its hole's outline, both centred, over the
+// block's yaws (the hole's own yaw, then half-degree steps): negative when no yaw lets it pass.
+// A circle block is taken as a 128-gon circumscribing it, so a fit is never overstated.
+double bestFitGap(const BlockSpec& block, const HoleSpec& hole) {
+  const Polygon2 outline = shapeOutline(hole.shape, hole.size_m, hole.clearance_m);
+  const Polygon2 footprint = shapeOutline(block.shape, block.size_m, 0.0, 128);
+  const int yaws = block.shape == ShapeKind::kCircle ? 1 : 720;
+  double best = -INFINITY;
+  for (int k = 0; k < yaws; ++k) {
+    const Eigen::Rotation2Dd R(hole.yaw_rad + k * M_PI / 360);
+    double gap = INFINITY;
+    for (const auto& v : footprint) gap = std::min(gap, insideDistance(outline, R * v));
+    best = std::max(best, gap);
+  }
+  return best;
+}
+
 void validateGeometry(const SceneSpec& s, const Reader& root) {
   const BoxSpec& b = s.box;
   if (2 * b.wall_thickness_m >= std::min(b.outer_size_m.x(), b.outer_size_m.y()))
@@ -152,7 +237,18 @@ void validateGeometry(const SceneSpec& s, const Reader& root) {
   }
   for (std::size_t i = 0; i < s.blocks.size(); ++i) {
     const std::string f = "blocks[" + std::to_string(i) + "]";
-    if (s.holeIndex(s.blocks[i].hole) < 0) root.fail(f + ".hole", "no hole named '" + s.blocks[i].hole + "'");
+    const int h = s.holeIndex(s.blocks[i].hole);
+    if (h < 0) root.fail(f + ".hole", "no hole named '" + s.blocks[i].hole + "'");
+    const double gap_m = bestFitGap(s.blocks[i], b.holes[h]);
+    if (gap_m < kMinFitGap_m) {
+      std::ostringstream m;
+      m << "the " << toString(s.blocks[i].shape) << " block (size_m " << s.blocks[i].size_m
+        << ") cannot pass through hole '" << b.holes[h].name << "' (" << toString(b.holes[h].shape) << ", size_m "
+        << b.holes[h].size_m << ", clearance_m " << b.holes[h].clearance_m << "): at its best yaw it "
+        << (gap_m < 0 ? "overlaps the hole's edge by " : "leaves only ") << std::abs(gap_m) * 1000
+        << " mm (at least " << kMinFitGap_m * 1000 << " mm needed)";
+      root.fail(f, m.str());
+    }
     for (std::size_t k = 0; k < i; ++k)
       if (s.blocks[k].name == s.blocks[i].name) root.fail(f + ".name", "duplicate block name '" + s.blocks[i].name + "'");
   }
@@ -184,10 +280,13 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   SceneSpec s;
   s.source = source;
   const Reader root(j, source, "");
+  root.only({"name", "physics", "table", "box", "blocks", "placement", "lights", "ambient", "background", "home",
+             "wrist_camera"});
   s.name = root.text("name", "", true);
 
   if (root.has("physics")) {
     const Reader p = root.child("physics");
+    p.only({"rate_hz", "gravity_mps2", "solver_iterations", "control_rate_hz"});
     s.physics.rate_hz = p.number("rate_hz", 240.0, 60.0, 2000.0);
     s.physics.gravity_mps2 = p.number("gravity_mps2", 9.81, 0.0, 50.0);
     s.physics.solver_iterations = static_cast<int>(p.number("solver_iterations", 50, 1, 1000));
@@ -195,6 +294,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   }
   {
     const Reader t = root.child("table");
+    t.only({"center_m", "size_m", "thickness_m", "friction", "material"});
     s.table.center_m = t.vec<2>("center_m", s.table.center_m);
     s.table.size_m = t.vec<2>("size_m", s.table.size_m);
     if (s.table.size_m.minCoeff() <= 0) t.fail("size_m", "sizes must be > 0");
@@ -204,6 +304,8 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   }
   {
     const Reader b = root.child("box");
+    b.only({"center_m", "yaw_rad", "outer_size_m", "wall_thickness_m", "lid_thickness_m", "friction", "material",
+            "holes"});
     s.box.center_m = b.vec<2>("center_m", s.box.center_m, true);
     s.box.yaw_rad = b.number("yaw_rad", 0.0);
     s.box.outer_size_m = b.vec<3>("outer_size_m", s.box.outer_size_m, true);
@@ -213,6 +315,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
     s.box.friction = b.number("friction", s.box.friction, 0.0, 5.0);
     if (b.has("material")) s.box.material = material(b.child("material"), s.box.material);
     eachObject(b, j.at("box"), "holes", [&](const Reader& h) {
+      h.only({"name", "shape", "size_m", "clearance_m", "center_m", "yaw_rad"});
       HoleSpec hole;
       hole.name = h.text("name", "", true);
       hole.shape = shape(h);
@@ -224,6 +327,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
     });
   }
   eachObject(root, j, "blocks", [&](const Reader& r) {
+    r.only({"name", "shape", "size_m", "height_m", "mass_kg", "friction", "hole", "material"});
     BlockSpec b;
     b.name = r.text("name", "", true);
     b.shape = shape(r);
@@ -239,6 +343,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   if (s.blocks.empty()) root.fail("blocks", "at least one block is needed");
   {
     const Reader p = root.child("placement");
+    p.only({"mode", "x_range_m", "y_range_m", "yaw_range_rad", "min_separation_m", "tower_offset_m"});
     const std::string mode = p.text("mode", "scatter");
     if (mode == "scatter") s.placement.mode = PlacementMode::kScatter;
     else if (mode == "tower") s.placement.mode = PlacementMode::kTower;
@@ -247,9 +352,11 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
     s.placement.y_range_m = p.range("y_range_m", s.placement.y_range_m);
     s.placement.yaw_range_rad = p.range("yaw_range_rad", s.placement.yaw_range_rad);
     s.placement.min_separation_m = p.number("min_separation_m", s.placement.min_separation_m, 0.0, 1.0);
+    s.placement.tower_offset_m = p.number("tower_offset_m", s.placement.tower_offset_m, 0.0, 0.01);
   }
   if (j.contains("lights")) {
     eachObject(root, j, "lights", [&](const Reader& r) {
+      r.only({"direction", "color", "intensity"});
       LightSpec l;
       l.direction = r.vec<3>("direction", l.direction, true);
       if (l.direction.norm() < 1e-9) r.fail("direction", "must not be zero");
@@ -264,6 +371,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   s.background = color(root, "background", s.background);
   if (root.has("wrist_camera")) {
     const Reader c = root.child("wrist_camera");
+    c.only({"width_px", "height_px", "fx_per_width", "near_m", "far_m", "p_tcp_cam_m", "pitch_rad"});
     s.wrist_camera.width_px = static_cast<int>(c.number("width_px", 256, 16, 4096));
     s.wrist_camera.height_px = static_cast<int>(c.number("height_px", 256, 16, 4096));
     s.wrist_camera.fx_per_width = c.number("fx_per_width", s.wrist_camera.fx_per_width, 0.1, 10.0);
@@ -274,6 +382,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   }
   if (root.has("home")) {
     const Reader h = root.child("home");
+    h.only({"p_tcp_m", "yaw_rad"});
     s.home.given = true;
     s.home.p_tcp_m = h.vec<3>("p_tcp_m", s.home.p_tcp_m, true);
     s.home.yaw_rad = h.number("yaw_rad", s.home.yaw_rad, -3.15, 3.15);
@@ -294,8 +403,25 @@ SceneSpec loadScene(const std::string& path) {
 std::string shippedSceneDir() { return SERVOTREE_SIM_SCENE_DIR; }
 
 std::string resolveScenePath(const std::string& name_or_path) {
-  if (std::ifstream(name_or_path).good() && name_or_path.find(".json") != std::string::npos) return name_or_path;
-  return shippedSceneDir() + "/" + name_or_path + ".json";
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  auto isFile = [&ec](const std::string& p) { return fs::is_regular_file(p, ec); };
+  const bool looks_like_path = name_or_path.find('/') != std::string::npos ||
+                               (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+  // A path is a path: taken as given, or with ".json" added; never looked up as a name.
+  if (isFile(name_or_path)) return name_or_path;
+  if (!looks_like_path) {
+    const std::string shipped = shippedSceneDir() + "/" + name_or_path + ".json";
+    if (isFile(shipped)) return shipped;
+  }
+  if (isFile(name_or_path + ".json")) return name_or_path + ".json";
+  std::string names;
+  for (const auto& entry : fs::directory_iterator(shippedSceneDir(), ec))
+    if (entry.path().extension() == ".json") names += (names.empty() ? "" : ", ") + entry.path().stem().string();
+  if (looks_like_path)
+    throw SceneError(name_or_path + ": no such scene file (nor " + name_or_path + ".json)");
+  throw SceneError("no scene '" + name_or_path + "': neither a shipped scene (" + names + ") nor a file " +
+                   name_or_path + " or " + name_or_path + ".json");
 }
 
 }  // namespace servotree::sim

@@ -2,7 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "servotree/sim/placement.hpp"
@@ -88,9 +93,106 @@ TEST(Placement, TowerStacksEveryOrderOverSeeds) {
     for (std::size_t i = 0; i < poses.size(); ++i)
       if (poses[i].translation().z() < poses[bottom].translation().z()) bottom = static_cast<int>(i);
     bottoms.insert(bottom);
-    EXPECT_NEAR((poses[0].translation() - poses[1].translation()).head<2>().norm(), 0.0, 1e-12);
   }
   EXPECT_EQ(bottoms.size(), 3u);
+}
+
+// Stacked by hand, not by a machine: every block its own few-millimetre shift and yaw.
+TEST(Placement, TowerBlocksAreShiftedAndTurnedPerSeed) {
+  const SceneSpec s = test::shippedScene("tower");
+  const double o = s.placement.tower_offset_m;
+  ASSERT_GT(o, 0.001);
+  double widest_m = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const auto poses = drawBlockPoses(s, seed);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      for (std::size_t k = 0; k < i; ++k) {
+        const double d = (poses[i].translation() - poses[k].translation()).head<2>().norm();
+        EXPECT_LE(d, 2 * std::sqrt(2.0) * o + 1e-12) << "seed " << seed;
+        widest_m = std::max(widest_m, d);
+        const double dyaw = std::abs(Eigen::AngleAxisd(poses[i].linear().transpose() * poses[k].linear()).angle());
+        EXPECT_GT(dyaw, 1e-6) << "seed " << seed << ": blocks " << i << " and " << k << " share a yaw";
+      }
+  }
+  EXPECT_GT(widest_m, o);  // not one axis
+}
+
+// The shifted tower still stands: after a second of physics every block is where it was drawn.
+TEST(Placement, ShiftedTowersStandOnEverySeed) {
+  const SceneSpec s = test::shippedScene("tower");
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    World world(s, seed);
+    const auto drawn = drawBlockPoses(s, seed);
+    world.stepFor(1.0);
+    for (int i = 0; i < world.blockCount(); ++i)
+      EXPECT_LT((world.blockPose(i).translation() - drawn[i].translation()).norm(), 0.002)
+          << "seed " << seed << " block " << s.blocks[i].name;
+  }
+}
+
+TEST(Scene, UnknownFieldsAreRejectedWithADidYouMean) {
+  auto j = shippedJson();
+  j["box"]["holes"][0]["clearence_m"] = 0.002;
+  EXPECT_EQ(errorOf(j), "bad.json: box.holes[0].clearence_m: unknown field (did you mean 'clearance_m'?)");
+  j = shippedJson();
+  j["blocks"][2]["material"]["colour"] = {0.1, 0.2, 0.3};
+  EXPECT_EQ(errorOf(j), "bad.json: blocks[2].material.colour: unknown field (did you mean 'color'?)");
+  j = shippedJson();
+  j["wrist_camera"]["fov_deg"] = 60;
+  EXPECT_NE(errorOf(j).find("bad.json: wrist_camera.fov_deg: unknown field (known: width_px"), std::string::npos)
+      << errorOf(j);
+  j = shippedJson();
+  j["placment"] = j["placement"];
+  EXPECT_EQ(errorOf(j), "bad.json: placment: unknown field (did you mean 'placement'?)");
+}
+
+TEST(Scene, ABlockThatCannotPassItsHoleIsRejected) {
+  auto j = shippedJson();
+  j["box"]["holes"][0]["clearance_m"] = 0.0;  // square block 40 mm, hole 40 mm: no way through
+  EXPECT_NE(errorOf(j).find("bad.json: blocks[0]: the square block (size_m 0.04) cannot pass through hole 'square'"),
+            std::string::npos)
+      << errorOf(j);
+  j = shippedJson();
+  j["blocks"][2]["size_m"] = 0.060;  // triangle 60 mm for a hole cut for 48 mm + 3 mm
+  EXPECT_NE(errorOf(j).find("bad.json: blocks[2]: the triangle block"), std::string::npos) << errorOf(j);
+  j = shippedJson();
+  j["blocks"][0]["hole"] = "circle";  // a 40 mm square's diagonal is 57 mm: not through a 50 mm circle
+  EXPECT_NE(errorOf(j).find("blocks[0]: the square block"), std::string::npos) << errorOf(j);
+  j = shippedJson();
+  j["blocks"][1]["hole"] = "square";  // a 44 mm circle passes a 46 mm square hole
+  EXPECT_EQ(errorOf(j), "");
+  j = shippedJson();
+  j["box"]["holes"][0]["clearance_m"] = 0.0005;  // tight but possible
+  EXPECT_EQ(errorOf(j), "");
+}
+
+TEST(Scene, AScenePathIsTakenAsAPath) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("servotree_scene_path_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string with_ext = (dir / "mine.json").string(), without_ext = (dir / "plain").string();
+  std::ofstream(with_ext) << shippedJson().dump();
+  std::ofstream(without_ext) << shippedJson().dump();
+  EXPECT_EQ(resolveScenePath(with_ext), with_ext);
+  EXPECT_EQ(resolveScenePath(without_ext), without_ext);
+  EXPECT_EQ(resolveScenePath((dir / "mine").string()), with_ext);  // ".json" may be left off
+  EXPECT_EQ(resolveScenePath("tower"), test::scenePath("tower"));
+  try {
+    resolveScenePath((dir / "missing").string());
+    FAIL();
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what, (dir / "missing").string() + ": no such scene file (nor " + (dir / "missing").string() + ".json)");
+  }
+  try {
+    resolveScenePath("shape_sortin");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no scene 'shape_sortin': neither a shipped scene ("), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("shape_sorting"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Scene, EpisodesStartAtTheHomePose) {

@@ -71,13 +71,15 @@ enum class PlacementMode { kScatter, kTower };
 
 /// How block poses are drawn for a seed (base frame). Scatter: independent uniform positions,
 /// at least min_separation_m apart and clear of the box. Tower: stacked in a random order at one
-/// drawn position, each with its own drawn yaw.
+/// drawn position, each block with its own drawn yaw and shifted from that position by up to
+/// tower_offset_m along x and y, as a person stacking them by hand would leave them.
 struct PlacementSpec {
   PlacementMode mode = PlacementMode::kScatter;
   Eigen::Vector2d x_range_m{0.35, 0.60};
   Eigen::Vector2d y_range_m{-0.30, -0.05};
   Eigen::Vector2d yaw_range_rad{-3.14159, 3.14159};
   double min_separation_m = 0.10;
+  double tower_offset_m = 0.003;  ///< tower only: largest shift of a block along x and y
 };
 
 struct LightSpec {
@@ -132,14 +134,18 @@ struct SceneSpec {
   int holeIndex(const std::string& name) const;
 };
 
-/// Parses and validates a scene file; throws SceneError naming the file and the field.
+/// Parses and validates a scene file; throws SceneError naming the file and the field. A field
+/// the format does not know is an error (with the nearest known name), and so is a block whose
+/// footprint cannot pass through its hole at any yaw (less than 0.2 mm to spare).
 SceneSpec loadScene(const std::string& path);
 /// Same, from JSON text; `source` names it in messages.
 SceneSpec parseScene(const std::string& json_text, const std::string& source);
 
 /// The folder holding the shipped scenes (sim/scenes in the source tree).
 std::string shippedSceneDir();
-/// `name_or_path` as given when it names an existing file, else shippedSceneDir()/NAME.json.
+/// The scene file `name_or_path` stands for: an existing file as given; else a bare name (no
+/// '/', not ending in .json) as shippedSceneDir()/NAME.json; else the path with ".json" added.
+/// Throws SceneError saying what was tried (and, for a name, which scenes ship) when none exists.
 std::string resolveScenePath(const std::string& name_or_path);
 
 }  // namespace servotree::sim
