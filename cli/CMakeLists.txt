@@ -13,6 +13,11 @@ endforeach()
 # Helpers of the commands, not commands of their own: record's pools, run's simulated episode.
 if(TARGET servotree_sim)
   target_sources(servotree PRIVATE sim/record_pool.cpp sim/sim_episode.cpp)
+  # The evaluation (docs/eval.md): runs simulated episodes, scores and summarises them.
+  find_package(nlohmann_json 3 REQUIRED)
+  file(GLOB eval_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)
+  target_sources(servotree PRIVATE ${eval_sources})
+  target_link_libraries(servotree PRIVATE nlohmann_json::nlohmann_json)
 endif()
 target_include_directories(servotree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 install(TARGETS servotree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,8 @@ packages=(
   # sim/: physics, inverse kinematics, headless rendering
   libbullet-dev libnlopt-dev libnlopt-cxx-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  # servotree eval: plots; a single-node Slurm for the sharded evaluation and its test
+  gnuplot-nox slurm-wlm munge
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update

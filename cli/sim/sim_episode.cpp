@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "../eval/episode_steps.hpp"
 #include "record_pool.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
@@ -91,11 +92,14 @@ class Episode : public SimEpisode {
     robot_options.image_height_px = context_->pool[0].demo.intrinsics.height;
     robot_ = std::make_unique<sim::SimRobot>(*world_, robot_options);
     context_->robot = robot_.get();
-    if (!options.quiet)
-      context_->report = [this](const nodes::StepEvent& e) {
-        std::cout << "[" << std::fixed << std::setprecision(1) << std::setw(5) << world_->time() << " s] "
-                  << std::defaultfloat << e.node << ": " << e.message << std::endl;
-      };
+    // Every report also goes to the step log the evaluation reads from --result.
+    steps_ = std::make_unique<eval::EpisodeSteps>(*world_);
+    context_->report = [this](const nodes::StepEvent& e) {
+      steps_->onEvent(e);
+      if (options_.quiet) return;
+      std::cout << "[" << std::fixed << std::setprecision(1) << std::setw(5) << world_->time() << " s] "
+                << std::defaultfloat << e.node << ": " << e.message << std::endl;
+    };
     for (int b = 0; b < world_->blockCount(); ++b) watch_.push_back({world_->blockPose(b).translation()});
     if (!options.video.empty()) {
       video_.open(options.video, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), scene_.physics.control_rate_hz,
@@ -107,6 +111,7 @@ class Episode : public SimEpisode {
   nodes::TaskContextPtr context() override { return context_; }
 
   void afterTick() override {
+    steps_->afterTick();
     for (int b = 0; b < world_->blockCount(); ++b) {
       const Eigen::Vector3d p = world_->blockPose(b).translation();
       watch_[b].lifted = watch_[b].lifted || p.z() > watch_[b].start.z() + 0.02;
@@ -140,10 +145,11 @@ class Episode : public SimEpisode {
     }
     std::cout << " (" << inserted << "/" << world_->blockCount() << " inserted, " << std::fixed << std::setprecision(1)
               << world_->time() << " s simulated)" << std::defaultfloat << "\n";
-    json << "\n  },\n  \"inserted\": " << inserted << "\n}\n";
+    json << "\n  },\n  \"inserted\": " << inserted << ",\n  \"steps\": " << steps_->finish().dump() << "\n}\n";
     if (options_.result.empty()) return true;
     std::ofstream out(options_.result);
     out << json.str();
+    out.close();
     if (!out) {
       std::cerr << "servotree run: --result " << options_.result << ": cannot write\n";
       return false;
@@ -170,6 +176,7 @@ class Episode : public SimEpisode {
   std::unique_ptr<sim::SimRobot> robot_;
   nodes::TaskContextPtr context_;
   std::vector<BlockWatch> watch_;
+  std::unique_ptr<eval::EpisodeSteps> steps_;
   cv::VideoWriter video_;
   double last_frame_s_ = -1;
 };

@@ -1,0 +1,64 @@
+// What one evaluation is (docs/eval.md): the tree, scene, seeds, pool, settings, variants and
+// fault that make its episodes, stored as DIR/config.json so that a rerun resumes only the same
+// evaluation and `eval merge` only joins shards of the same one.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace servotree::cli::eval {
+
+/// A named set of blackboard values (`--variant rep:distance=reprojection`).
+struct Variant {
+  std::string name;
+  std::vector<std::string> sets;  ///< "key=value", applied after the evaluation's --set
+};
+
+struct Shard {
+  int index = 1;  ///< 1..count
+  int count = 1;
+};
+
+struct EvalConfig {
+  std::string tree;       ///< absolute path
+  std::string tree_id;    ///< --tree-id, empty: the file's main tree
+  std::string tree_hash;  ///< of the tree file and the files it includes: a changed tree is another evaluation
+  std::string scene;
+  std::vector<std::uint64_t> seeds;
+  std::string demos;  ///< absolute path of the pool; empty: the default pool
+  std::vector<std::string> sets;
+  std::vector<Variant> variants;  ///< never empty: one variant "default" when none was given
+  std::string fault;
+  std::string flow = "dis";
+  Shard shard;
+
+  /// The episodes of the whole evaluation, seed-major: (seed, variant index).
+  std::vector<std::pair<std::uint64_t, int>> allEpisodes() const;
+  /// The episodes of this shard: every count-th of allEpisodes(), from index - 1.
+  std::vector<std::pair<std::uint64_t, int>> shardEpisodes() const;
+
+  nlohmann::json toJson() const;
+  /// Throws std::invalid_argument naming the field that is missing or wrong.
+  static EvalConfig fromJson(const nlohmann::json& j);
+};
+
+/// "A-B" (both included), "A,B,C" or a mix ("1000-1049,1100"); false with `error` set.
+bool parseSeeds(const std::string& text, std::vector<std::uint64_t>& seeds, std::string& error);
+/// "NAME:key=value,key=value"; false with `error` set.
+bool parseVariant(const std::string& text, Variant& variant, std::string& error);
+/// "I/N" with 1 <= I <= N; false with `error` set.
+bool parseShard(const std::string& text, Shard& shard, std::string& error);
+/// The key of "key=value"; empty if there is no '='.
+std::string settingKey(const std::string& setting);
+
+/// The fields in which two configurations differ ("seeds", "variants", ...), shard included
+/// only when `with_shard`.
+std::vector<std::string> differences(const EvalConfig& a, const EvalConfig& b, bool with_shard);
+
+/// Hash (hex) of the tree file's text and of every file it includes, recursively.
+std::string hashTreeFiles(const std::string& tree_file);
+
+}  // namespace servotree::cli::eval
