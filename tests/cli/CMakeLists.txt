@@ -21,3 +21,20 @@ add_test(NAME test_cli.OutOfTreePluginBuildsAgainstInstalledEngine
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.cmake)
+
+# `servotree eval` end to end (tests/cli/test_eval.cpp): real episodes on a pool of one scene,
+# recorded once by the fixture below and kept between runs (a rerun records nothing).
+if(TARGET servotree_sim)
+  find_package(nlohmann_json 3 REQUIRED)
+  set(eval_pool ${CMAKE_CURRENT_BINARY_DIR}/eval_pool)
+  add_executable(test_eval test_eval.cpp)
+  target_link_libraries(test_eval PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_eval PRIVATE
+    SERVOTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SERVOTREE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SERVOTREE_EXE="$<TARGET_FILE:servotree>" EVAL_TEST_POOL="${eval_pool}")
+  add_dependencies(test_eval servotree)
+  add_test(NAME test_eval.RecordPool COMMAND servotree record --seeds 3 --objects all -j 2 --out ${eval_pool})
+  set_tests_properties(test_eval.RecordPool PROPERTIES FIXTURES_SETUP eval_pool)
+  gtest_discover_tests(test_eval DISCOVERY_MODE PRE_TEST TEST_PREFIX "test_eval."
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES FIXTURES_REQUIRED eval_pool)
+endif()
