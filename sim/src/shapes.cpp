@@ -70,6 +70,29 @@ double circumradius(ShapeKind kind, double size_m) {
   return 0;
 }
 
+Polygon2 insetPolygon(const Polygon2& p, double d) {
+  const std::size_t n = p.size();
+  Polygon2 out;
+  for (std::size_t i = 0; i < n; ++i) {
+    // Vertex i lies on edges (i-1, i) and (i, i+1); each moves inward by d along its normal.
+    const Eigen::Vector2d& prev = p[(i + n - 1) % n];
+    const Eigen::Vector2d& cur = p[i];
+    const Eigen::Vector2d& next = p[(i + 1) % n];
+    const Eigen::Vector2d e0 = (cur - prev).normalized(), e1 = (next - cur).normalized();
+    const Eigen::Vector2d n0(-e0.y(), e0.x()), n1(-e1.y(), e1.x());  // inward for counter-clockwise
+    const double c = cross(e0, e1);
+    if (std::abs(c) < 1e-12) {
+      out.push_back(cur + d * n0);  // collinear neighbours: the vertex just moves in
+      continue;
+    }
+    // cur + d n0 + s e0 = cur + d n1 + t e1, solved for s.
+    const Eigen::Vector2d rhs = d * (n1 - n0);
+    const double s_along = cross(rhs, e1) / c;
+    out.push_back(cur + d * n0 + s_along * e0);
+  }
+  return out;
+}
+
 double polygonArea(const Polygon2& p) {
   double a = 0;
   for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);

@@ -1,6 +1,7 @@
 #include "servotree/sim/sim_robot.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "servotree/robot/pose.hpp"
 #include "servotree/sim/ik.hpp"
@@ -8,8 +9,24 @@
 namespace servotree::sim {
 namespace {
 
-// Minimum-jerk time scaling: smooth start and stop, peak speed 1.875x the mean.
+// Minimum-jerk time scaling: smooth start and stop, peak speed 1.875x the mean and peak
+// acceleration 5.77x the mean speed over the duration.
 double minJerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
+constexpr double kMinJerkPeakSpeed = 1.875;
+constexpr double kMinJerkPeakAcceleration = 5.7735;
+
+// The set-points stay this far inside Franka's limits, so the motors' tracking does not
+// carry the measured joint motion over them.
+constexpr double kLimitShare = 0.9;
+// A set-point speeds up by at most this share of a joint's acceleration limit per period.
+constexpr double kAccelerationShare = 0.5;
+
+// "joint 7 needs 3.12 rad/s (limit 2.61)"
+std::string limitText(int joint, double needed, double limit, const char* unit) {
+  char text[160];
+  std::snprintf(text, sizeof text, "joint %d needs %.2f %s (limit %.2f)", joint + 1, needed, unit, limit);
+  return text;
+}
 
 Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -33,6 +50,29 @@ struct SimRobot::Impl {
   Eigen::Isometry3d path_start, path_goal;
   double path_duration = 0, path_time = 0, settle_time = 0;
   robot::MotionReport report;
+  std::string slowed;  // why the motion runs slower than asked (a joint limit), empty if it does not
+  JointVector qd_cmd = JointVector::Zero();  // set-point velocity over the last control period
+
+  // The largest share of its limits a joint would use moving from q_cmd to q in one period: of
+  // its velocity limit, or of its acceleration limit in speeding up from the last period (a
+  // sudden jump in a set-point's speed would make the motors overshoot it); which joint, and
+  // whether acceleration is what binds.
+  double limitShare(const JointVector& q, int& joint, bool& by_acceleration) const {
+    double share = 0;
+    joint = 0;
+    by_acceleration = false;
+    for (int i = 0; i < 7; ++i) {
+      const double v = std::abs(q[i] - q_cmd[i]) / period;
+      const double rv = v / (kLimitShare * PandaModel::kQdMax_radps[i]);
+      const double ra = (v - std::abs(qd_cmd[i])) / (kAccelerationShare * PandaModel::kQddMax_radps2[i] * period);
+      if (rv > share || ra > share) {
+        share = std::max(rv, ra);
+        joint = i;
+        by_acceleration = ra > rv;
+      }
+    }
+    return share;
+  }
 
   Impl(World& w, const SimRobotOptions& o) : world(w), options(o) {
     options.workspace.validate();
@@ -50,6 +90,7 @@ struct SimRobot::Impl {
 
   void hold(const JointVector& q) {
     q_cmd = q;
+    qd_cmd.setZero();
     world.setJointTargets(q, JointVector::Zero());
   }
 
@@ -57,20 +98,60 @@ struct SimRobot::Impl {
     const JointVector q_from = q_cmd;
     JointVector q_to = q_cmd;
     if (moving && !halted) {
-      path_time = std::min(path_time + period, path_duration);
-      const double s = path_duration > 0 ? minJerk(path_time / path_duration) : 1.0;
-      const IkResult ik = solveIk(interpolate(path_start, path_goal, s), q_cmd, ikOptions());
-      const double max_step = 1.5 * 2.175 * period;
-      if (!ik.q || (*ik.q - q_cmd).cwiseAbs().maxCoeff() > max_step) {
+      // Franka's controller never commands a joint faster than its limit: where the Cartesian
+      // path would need that (near a singularity, or a fast turn of the wrist), the path's
+      // progress in this period is cut until every joint is within its limit (90 % of it), and
+      // the motion reports that it was slowed. A path that needs a joint to jump is a fault.
+      auto solveAt = [this](double t) {
+        const double s = path_duration > 0 ? minJerk(std::min(t, path_duration) / path_duration) : 1.0;
+        return solveIk(interpolate(path_start, path_goal, s), q_cmd, ikOptions());
+      };
+      double t = std::min(path_time + period, path_duration);
+      IkResult ik = solveAt(t);
+      int joint = 0;
+      bool by_acceleration = false;
+      const double share = ik.q ? limitShare(*ik.q, joint, by_acceleration) : 0;
+      if (ik.q && share > 1) {
+        const double v_needed = std::abs((*ik.q)[joint] - q_cmd[joint]) / period;
+        const std::string need =
+            by_acceleration ? limitText(joint, (v_needed - std::abs(qd_cmd[joint])) / period,
+                                        PandaModel::kQddMax_radps2[joint], "rad/s^2")
+                            : limitText(joint, v_needed, PandaModel::kQdMax_radps[joint], "rad/s");
+        double lo = path_time, hi = t;
+        // The largest progress within the limits, by bisection (6 halvings: 1/64 of a period).
+        for (int k = 0; k < 6; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const IkResult m = solveAt(mid);
+          int j = 0;
+          bool a = false;
+          if (m.q && limitShare(*m.q, j, a) <= 1) lo = mid;
+          else hi = mid;
+        }
+        ik = solveAt(lo);
+        int j = 0;
+        bool a = false;
+        if (lo <= path_time || !ik.q || limitShare(*ik.q, j, a) > 1) {
+          ik.q.reset();
+          ik.message = "joint solution jumps on the way (the path passes a singularity): " + need;
+        } else {
+          // The path's clock runs slower for this period: the motion takes longer, on the same path.
+          t = lo;
+          slowed = std::string("slowed to the joint ") + (by_acceleration ? "acceleration" : "velocity") +
+                   " limits: " + need + " at the asked speed";
+        }
+      }
+      if (!ik.q) {
         hold(world.jointPositions());
         moving = false;
         report.state = robot::MotionState::kFault;
-        report.message = ik.q ? "joint solution jumps on the way (the path passes a singularity)" : ik.message;
+        report.message = ik.message;
       } else {
+        path_time = t;
         q_to = *ik.q;
       }
     }
     const JointVector qd = (q_to - q_from) / period;
+    qd_cmd = qd;
     for (int k = 0; k < substeps; ++k) {
       const double a = double(k + 1) / substeps;
       world.setJointTargets(q_from + a * (q_to - q_from), qd);
@@ -90,6 +171,7 @@ struct SimRobot::Impl {
       report.message = "motion blocked by contact (joint tracking error " + std::to_string(tracking) + " rad)";
       return report;
     }
+    report.message = slowed;
     if (path_time >= path_duration) {
       const Eigen::Isometry3d T = world.T_base_tcp();
       const double pe = (T.translation() - path_goal.translation()).norm();
@@ -98,7 +180,7 @@ struct SimRobot::Impl {
           world.jointVelocities().cwiseAbs().maxCoeff() < 0.05) {
         moving = false;
         report.state = robot::MotionState::kReached;
-        report.message.clear();
+        report.message = slowed;
       } else if ((settle_time += period) > options.settle_timeout_s) {
         hold(q);
         moving = false;
@@ -129,8 +211,28 @@ struct SimRobot::Impl {
     path_goal = target.T_base_tcp;
     const double distance = (path_goal.translation() - path_start.translation()).norm();
     const double angle = robot::rotationDistance(path_start, path_goal);
-    path_duration = 1.875 * std::max(distance / target.max_speed_mps, angle / target.max_yaw_rate_radps);
+    path_duration = kMinJerkPeakSpeed * std::max(distance / target.max_speed_mps, angle / target.max_yaw_rate_radps);
     path_duration = std::max(path_duration, period);
+    // Timed so that, as far as the joints' start and end tell, no joint exceeds its velocity or
+    // acceleration limit (a minimum-jerk profile peaks at 1.875x and 5.77x the mean); a longer
+    // duration than asked is reported. advance() still checks every period on the real path.
+    slowed.clear();
+    const JointVector dq = (*ik.q - q_cmd).cwiseAbs();
+    const double asked = path_duration;
+    for (int i = 0; i < 7; ++i) {
+      const double by_speed = kMinJerkPeakSpeed * dq[i] / (kLimitShare * PandaModel::kQdMax_radps[i]);
+      const double by_acceleration =
+          std::sqrt(kMinJerkPeakAcceleration * dq[i] / (kLimitShare * PandaModel::kQddMax_radps2[i]));
+      if (std::max(by_speed, by_acceleration) <= path_duration) continue;
+      path_duration = std::max(by_speed, by_acceleration);
+      slowed = by_speed >= by_acceleration
+                   ? "slowed to the joint velocity limits: " +
+                         limitText(i, kMinJerkPeakSpeed * dq[i] / asked, PandaModel::kQdMax_radps[i], "rad/s")
+                   : "slowed to the joint acceleration limits: " +
+                         limitText(i, kMinJerkPeakAcceleration * dq[i] / (asked * asked),
+                                   PandaModel::kQddMax_radps2[i], "rad/s^2");
+      slowed += " at the asked speed";
+    }
     path_time = 0;
     settle_time = 0;
     moving = true;

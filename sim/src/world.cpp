@@ -10,7 +10,9 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "home_pose.hpp"
@@ -27,9 +29,13 @@ constexpr double kMargin_m = 0.0005;  // small collision margins keep millimetre
 // and torsional rows) in its last sweep, else after the scene's solver_iterations.
 constexpr double kSolverTolerance_mps = 1e-4;
 
-// Collision groups: the inner arm links never reach the table or the blocks, so they collide
-// with nothing and cost nothing.
+// Collision groups: every arm link collides with the table, the box and the blocks (a link far
+// from them costs only its broadphase box); the arm's links do not collide with each other.
 constexpr int kGroupStatic = 1, kGroupBlock = 2, kGroupArm = 4;
+
+// The Franka Hand's rated grasp force: 70 N continuous (140 N only as a short peak, which a
+// carry is not).
+constexpr double kHandContinuousForce_N = 70.0;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
@@ -133,7 +139,12 @@ struct World::Impl {
   double held_tcp_z = NAN;
   double fault_delay = 0;   // drawn delay, counted from lift-off (kCarry)  // TCP height when the fingers were found holding (kCarry), NaN if not
 
+  std::function<void()> step_observer;
+
   Impl(const SceneSpec& s, std::uint64_t sd, const GripperSpec& g) : scene(s), seed(sd), gripper(g) {
+    if (!(gripper.grasp_force_N > 0 && gripper.grasp_force_N <= kHandContinuousForce_N))
+      throw std::invalid_argument("gripper grasp_force_N = " + std::to_string(gripper.grasp_force_N) +
+                                  " N: the Franka Hand grasps with more than 0 and at most 70 N continuously");
     dt = 1.0 / scene.physics.rate_hz;
     world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, -scene.physics.gravity_mps2));
@@ -247,10 +258,12 @@ struct World::Impl {
         throw SceneError(scene.source + ": box.holes: hole '" + hole.name + "' does not fit in its part of the lid");
       }
       for (const auto& piece : pieces) {
+        // Bullet collides a hull's points grown by its margin: the points are pulled in by the
+        // margin so that the faces, and with them the hole's clearance, are where the scene says.
         auto* hull = new btConvexHullShape();
-        for (const auto& v : piece) {
-          hull->addPoint(btVector3(v.x(), v.y(), h - lid), false);
-          hull->addPoint(btVector3(v.x(), v.y(), h), false);
+        for (const auto& v : insetPolygon(piece, kMargin_m)) {
+          hull->addPoint(btVector3(v.x(), v.y(), h - lid + kMargin_m), false);
+          hull->addPoint(btVector3(v.x(), v.y(), h - kMargin_m), false);
         }
         hull->recalcLocalAabb();
         keep(hull);
@@ -412,8 +425,7 @@ struct World::Impl {
         col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
       }
       colliders.emplace_back(col);
-      const bool outer = i >= 4;
-      world->addCollisionObject(col, kGroupArm, outer ? (kGroupStatic | kGroupBlock) : 0);
+      world->addCollisionObject(col, kGroupArm, kGroupStatic | kGroupBlock);
       arm->getLink(i).m_collider = col;
     }
     for (int i = 0; i < 7; ++i) {
@@ -425,8 +437,10 @@ struct World::Impl {
       world->addMultiBodyConstraint(l);
     }
     {
-      // One drive for the pair (finger 1 follows through the gear below), at the force limit.
-      auto* m = new btMultiBodyJointMotor(arm.get(), 7, 0, 0.0, gripper.force_N * dt);
+      // One drive for the pair (finger 1 follows through the gear below). Its force is shared
+      // by the two fingers through the gear, so for each pad to press with grasp_force_N the
+      // drive is limited to twice that.
+      auto* m = new btMultiBodyJointMotor(arm.get(), 7, 0, 0.0, 2 * gripper.grasp_force_N * dt);
       motors.emplace_back(m);
       world->addMultiBodyConstraint(m);
     }
@@ -441,7 +455,7 @@ struct World::Impl {
                                                               btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
                                                               btMatrix3x3::getIdentity());
     finger_gear->setGearRatio(-1.0);
-    finger_gear->setMaxAppliedImpulse(10 * gripper.force_N * dt);
+    finger_gear->setMaxAppliedImpulse(20 * gripper.grasp_force_N * dt);
     finger_gear->setErp(0.2);
     world->addMultiBodyConstraint(finger_gear.get());
     resetArm(homeJoints(scene));
@@ -479,7 +493,8 @@ struct World::Impl {
 
   void applyGripperMotors() {
     const bool closing = close_cmd && !fault_open;
-    // Velocity control at the force limit: the finger stops on contact and squeezes with force_N.
+    // Velocity control at the force limit: the fingers stop on contact and squeeze, each pad
+    // with grasp_force_N.
     const double target_mps = closing ? -gripper.speed_mps : gripper.speed_mps;
     // The squeeze of the old command is a poor start for the new one (e.g. opening): the next
     // step starts from zero impulses.
@@ -556,6 +571,26 @@ struct World::Impl {
     const double t = steps * dt;
     updateFault(t);
     updateStatus();
+    if (step_observer) step_observer();
+  }
+
+  // Normal force (N) of each pad on blocks over the last step, from the impulses the solver
+  // applied at their contact points.
+  std::array<double, 2> padForces() const {
+    std::array<double, 2> force{0, 0};
+    const int n = dispatcher.getNumManifolds();
+    for (int m = 0; m < n; ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      for (int f = 0; f < 2; ++f) {
+        const btCollisionObject* pad = colliders[7 + f].get();
+        if (manifold->getBody0() != pad && manifold->getBody1() != pad) continue;
+        const btCollisionObject* other = manifold->getBody0() == pad ? manifold->getBody1() : manifold->getBody0();
+        if (!(other->getBroadphaseHandle()->m_collisionFilterGroup & kGroupBlock)) continue;
+        for (int c = 0; c < manifold->getNumContacts(); ++c)
+          force[f] += manifold->getContactPoint(c).getAppliedImpulse() / dt;
+      }
+    }
+    return force;
   }
 };
 
@@ -569,6 +604,8 @@ double World::timeStep() const { return impl_->dt; }
 double World::time() const { return impl_->steps * impl_->dt; }
 std::int64_t World::stepCount() const { return impl_->steps; }
 void World::step() { impl_->step(); }
+void World::setStepObserver(std::function<void()> observer) { impl_->step_observer = std::move(observer); }
+std::array<double, 2> World::padForces() const { return impl_->padForces(); }
 void World::stepFor(double seconds) {
   const auto n = static_cast<std::int64_t>(std::llround(seconds / impl_->dt));
   for (std::int64_t i = 0; i < n; ++i) impl_->step();

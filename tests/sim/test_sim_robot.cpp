@@ -44,7 +44,7 @@ TEST(SimRobot, ArmMovesThroughSimulatedMotionNotJumps) {
   for (int i = 0; i < 100; ++i) {
     robot.advance();
     const JointVector q = world.jointPositions();
-    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(q[j] - previous[j]), 1.2 * PandaModel::kQdMax_radps[j] * robot.controlPeriod());
+    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(q[j] - previous[j]), PandaModel::kQdMax_radps[j] * robot.controlPeriod());
     previous = q;
   }
 }
@@ -112,7 +112,7 @@ TEST(SimRobot, ClosedGripperHoldsABlockWhileLifting10cmAndMoving20cm) {
 TEST(SimRobot, HeavyBlockSlipsOutOfTheGrip) {
   SceneSpec scene = test::shippedScene("shape_sorting");
   const int b = scene.blockIndex("square");
-  scene.blocks[b].mass_kg = 8.0;  // weight beyond what 40 N of squeeze can hold by friction
+  scene.blocks[b].mass_kg = 8.0;  // weight beyond what 20 N per pad can hold by friction (about 3.9 kg)
   World world(scene, 2);
   SimRobot robot(world, noRender());
   const Eigen::Vector3d p = world.blockPose(b).translation();
@@ -127,7 +127,7 @@ TEST(SimRobot, HeavyBlockSlipsOutOfTheGrip) {
 }
 
 TEST(SimRobot, OpeningTheGripperLetsTheBlockDropWithoutAKick) {
-  // The 40 N squeeze must vanish when the fingers open, not push the block sideways (a few
+  // The squeeze must vanish when the fingers open, not push the block sideways (a few
   // millimetres jam it in its hole).
   const SceneSpec scene = test::shippedScene("shape_sorting");
   for (const int seed : {75, 79}) {

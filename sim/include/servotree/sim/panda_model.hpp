@@ -21,6 +21,7 @@ struct PandaModel {
   static constexpr std::array<double, 7> kQMin_rad{-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
   static constexpr std::array<double, 7> kQMax_rad{2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
   static constexpr std::array<double, 7> kQdMax_radps{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
+  static constexpr std::array<double, 7> kQddMax_radps2{15, 7.5, 10, 12.5, 15, 20, 20};
   static constexpr std::array<double, 7> kTauMax_Nm{87, 87, 87, 87, 12, 12, 12};
 
   /// A comfortable start: gripper down above the table in front of the robot.

@@ -35,6 +35,10 @@ double circumradius(ShapeKind kind, double size_m);
 std::vector<Polygon2> convexPiecesAroundHole(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m,
                                              const Polygon2& hole);
 
+/// The convex counter-clockwise polygon with every edge moved inward by d_m (Bullet adds its
+/// collision margin outside a hull's points; insetting by the margin keeps the faces in place).
+Polygon2 insetPolygon(const Polygon2& convex_polygon, double d_m);
+
 double polygonArea(const Polygon2& polygon);
 bool polygonContains(const Polygon2& convex_polygon, const Eigen::Vector2d& point);
 

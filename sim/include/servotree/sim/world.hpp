@@ -4,7 +4,9 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,9 +52,12 @@ struct FaultSpec {
 /// the part that is wrong.
 FaultSpec parseFaultSpec(const std::string& text);
 
+/// The parallel gripper (the Franka Hand's figures where they matter).
 struct GripperSpec {
   double max_width_m = 0.08;
-  double force_N = 40.0;        ///< squeeze force of each finger when closing
+  /// Grasp force: what each pad presses on a grasped object with (franka::Gripper::grasp's
+  /// force). The hand is rated 70 N continuous (140 N peak); more than 70 N is refused.
+  double grasp_force_N = 20.0;
   double speed_mps = 0.10;      ///< finger speed
   double pad_friction = 1.2;
   double pad_torsion_m = 0.006;  ///< torsional friction length of a pad's contact patch
@@ -60,6 +65,8 @@ struct GripperSpec {
 
 class World {
  public:
+  /// Throws SceneError for a scene the world cannot be built from, std::invalid_argument for a
+  /// gripper outside the hand's ratings.
   World(const SceneSpec& scene, std::uint64_t seed, const GripperSpec& gripper = {});
   ~World();
   World(const World&) = delete;
@@ -73,6 +80,9 @@ class World {
 
   /// Advances the physics by one step of 1 / rate_hz.
   void step();
+  /// Called after every physics step (checks and diagnostics that need each 1/240 s); an empty
+  /// function removes it.
+  void setStepObserver(std::function<void()> observer);
   void stepFor(double seconds);
 
   // --- blocks ---------------------------------------------------------------------------
@@ -102,6 +112,8 @@ class World {
   void commandGripper(bool close);
   bool gripperClosedCommand() const;
   double gripperWidth() const;  ///< distance between the pads, metres
+  /// Normal force of each finger's pad on blocks during the last step, newtons (the squeeze).
+  std::array<double, 2> padForces() const;
   bool gripperMoving() const;
   void setFault(const FaultSpec& fault);
   int faultsFired() const;
