@@ -131,4 +131,19 @@ btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlyFinish(btCollisionOb
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
 }
 
+btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlyIterations(
+    btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
+    btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+  // An island with the arm has its joint rows or its contacts among the multibody rows.
+  const bool has_arm = m_multiBodyNonContactConstraints.size() > 0 || m_multiBodyNormalContactConstraints.size() > 0;
+  if (has_arm || rigid_threshold_ < 0)
+    return btMultiBodyConstraintSolver::solveGroupCacheFriendlyIterations(bodies, numBodies, manifolds, numManifolds,
+                                                                          constraints, numConstraints, info, debugDrawer);
+  btContactSolverInfo rigid = info;
+  rigid.m_leastSquaresResidualThreshold = rigid_threshold_;
+  rigid.m_numIterations = rigid_iterations_;
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyIterations(bodies, numBodies, manifolds, numManifolds,
+                                                                        constraints, numConstraints, rigid, debugDrawer);
+}
+
 }  // namespace servotree::sim

@@ -35,10 +35,22 @@ class WarmStartedMultiBodySolver : public btMultiBodyConstraintSolver {
 
   btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies, const btContactSolverInfo& info) override;
 
+  /// Islands without the arm (blocks resting on the table or on each other) stop at this
+  /// residual threshold (squared velocity change per sweep, as m_leastSquaresResidualThreshold;
+  /// 0: never early) or after `iterations`; the arm's island keeps the world's settings. Takes
+  /// effect with the world's m_minimumSolverBatchSize = 0 (every island solved on its own).
+  void setRigidIslandSolve(double residual_threshold, int iterations) {
+    rigid_threshold_ = residual_threshold;
+    rigid_iterations_ = iterations;
+  }
+
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                         int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                         const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+  btScalar solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                             int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                             const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
 
  private:
   /// Impulse of one row of a multibody constraint at the end of the last solve that held it.
@@ -64,6 +76,8 @@ class WarmStartedMultiBodySolver : public btMultiBodyConstraintSolver {
   std::vector<RowImpulse> rows_;
   std::vector<ContactFriction> friction_;  // the current solve's snapshot
   bool cold_next_ = false;
+  double rigid_threshold_ = -1;  // < 0: the world's settings for every island
+  int rigid_iterations_ = 0;
 };
 
 }  // namespace servotree::sim

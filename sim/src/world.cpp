@@ -159,6 +159,12 @@ struct World::Impl {
     world->getSolverInfo().m_warmstartingFactor = 1.0;
     world->getSolverInfo().m_leastSquaresResidualThreshold = kSolverTolerance_mps * kSolverTolerance_mps;
     world->getSolverInfo().m_numNonContactInnerIterations = 2;
+    // Islands without the arm (blocks resting on the table) are solved apart, with all
+    // solver_iterations and no early exit, as stock Bullet would: stopped early, the resting
+    // contact of a cylinder on the table was left unconverged often enough that blocks sank
+    // and bounced back at up to 17 mm/s while lying still. They cost a few rows each.
+    world->getSolverInfo().m_minimumSolverBatchSize = 0;
+    solver.setRigidIslandSolve(0.0, scene.physics.solver_iterations);
     visuals.reserve(256);
     buildTable();
     buildBox();

@@ -2,7 +2,7 @@ servotree_add_test(test_sim
   SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp test_expert_tower.cpp
   LIBS servotree_sim)
 # Fidelity against a real Panda over many seeds (physics only).
-servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp LIBS servotree_sim)
+servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp test_physics_rest.cpp LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.
 if(TARGET servotree_servo)
   servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo servotree_nodes)
@@ -16,7 +16,7 @@ if(TARGET servotree AND TARGET servotree_servo)
 endif()
 # Closed-loop servoing through the Robot interface (servo library + simulation).
 if(TARGET servotree_servo)
-  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_sim servotree_servo servotree_nodes)
+  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_checks)
   target_include_directories(test_servo_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
 endif()
 # The tower scene end to end: per-block tower pools and trees/tower.xml, run as a user would.
