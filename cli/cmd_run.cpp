@@ -75,6 +75,7 @@ int runTree(const std::vector<std::string>& raw_args) {
   parser.option("--result", &sim.result, "FILE.json", "with --sim: write the verdict per block and the tree's status");
   parser.option("--flow", &sim.flow, "SPEC", "with --sim: the optical flow (default dis)");
   parser.flag("--quiet", &sim.quiet, "with --sim: no line per step");
+  parser.flag("--features", &sim.features, "with --result: every step's candidates with all three distances (training data)");
   parser.flag("--log", &log, "print every status change to stderr");
   parser.flag("--stats", &stats, "print per-node statistics to stderr at the end");
   if (auto exit_code = parser.parseOrExit(args, "servotree run")) return *exit_code;

@@ -23,6 +23,9 @@ struct SimRunOptions {
   std::string result;        ///< --result FILE.json
   std::string flow = "dis";  ///< --flow SPEC
   bool quiet = false;        ///< no per-step lines
+  /// --features: each step of --result also lists every candidate's three distances (the
+  /// learned distance's inputs), for training it; costs one more ranking per selection.
+  bool features = false;
 };
 
 /// One simulated episode under a tree.

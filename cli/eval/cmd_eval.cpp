@@ -119,7 +119,8 @@ int report(const fs::path& dir, const EvalConfig& config) {
   std::ifstream summary(dir / "summary.md");
   std::cout << summary.rdbuf();
   std::cout << "\nwritten: " << (dir / "steps.csv").string() << ", steps.jsonl, summary.md, summary.json"
-            << (note.empty() ? ", success.png, failures.png, servo_steps.png" : "") << "\n";
+            << (note.empty() ? ", success.png, failures.png, servo_steps.png" : "")
+            << (config.features ? ", training.csv" : "") << "\n";
   if (missing) std::cout << missing << " episode(s) not finished: run the same command again to go on\n";
   return missing ? kFailure : kSuccess;
 }
@@ -127,6 +128,7 @@ int report(const fs::path& dir, const EvalConfig& config) {
 int runEval(const std::vector<std::string>& raw_args) {
   std::string tree, tree_id, scene, seeds_text, demos, out, fault, jobs_text = "1", shard_text = "1/1", flow = "dis";
   std::vector<std::string> sets, variant_texts;
+  bool config_features = false;
   ArgParser parser("servotree eval --tree TREE.xml --scene SCENE --seeds A-B --demos POOL --out DIR [options]\n"
                    "       servotree eval merge DIR... --out DIR",
                    "Runs the tree once per seed and variant on the simulated robot (each episode in a worker\n"
@@ -143,6 +145,7 @@ int runEval(const std::vector<std::string>& raw_args) {
   parser.repeated("--variant", &variant_texts, "NAME:K=V,...", "a named set of blackboard values (repeatable)");
   parser.option("--fault", &fault, "drop:p=P,...", "forced drops during the carry, seeded per episode");
   parser.option("--flow", &flow, "SPEC", "the optical flow (default dis)");
+  parser.flag("--features", &config_features, "also write training.csv: the followed candidate's distances and the step's success");
   parser.option("--jobs", &jobs_text, "N", "worker processes, also -j N (default 1; results do not depend on it)");
   parser.option("--shard", &shard_text, "I/N", "run the I-th of N shards of the episodes (merge them with eval merge)");
   if (auto exit_code = parser.parseOrExit(withJobsSpelledOut(raw_args), "servotree eval")) return *exit_code;
@@ -169,6 +172,7 @@ int runEval(const std::vector<std::string>& raw_args) {
   }
   config.fault = fault;
   config.flow = flow;
+  config.features = config_features;
   config.sets = sets;
   std::set<std::string> names;
   for (const std::string& text : variant_texts) {

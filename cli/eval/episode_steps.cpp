@@ -61,6 +61,8 @@ void EpisodeSteps::afterTick() {
 void EpisodeSteps::open(const nlohmann::json& select) {
   step_ = Step();
   step_.select = select;
+  step_.features = std::move(next_features_);
+  next_features_ = nullptr;
   step_.started = std::chrono::steady_clock::now();
   step_.sim_started_s = world_.time();
   open_ = true;
@@ -94,6 +96,7 @@ void EpisodeSteps::close() {
       candidates.push_back(out);
     }
   row["candidates"] = candidates;
+  if (!step_.features.is_null()) row["features"] = step_.features;
   row["servo_steps"] = step_.servo_steps;
   row["ticks"] = step_.ticks;
   row["failed_node"] = step_.failed_node;

@@ -24,6 +24,8 @@ class EpisodeSteps {
 
   /// Every task-node report, in order.
   void onEvent(const nodes::StepEvent& event);
+  /// Every candidate's distances at the selection reported next (run --features).
+  void setFeatures(nlohmann::json features) { next_features_ = std::move(features); }
   /// After every tick: which block the gripper carries.
   void afterTick();
   /// After the blocks have settled at the end of the episode: closes the last step and returns
@@ -33,6 +35,7 @@ class EpisodeSteps {
  private:
   struct Step {
     nlohmann::json select;            // the selection's report (demo, candidates)
+    nlohmann::json features;          // every candidate's three distances, when asked for
     std::string in_hand;              // the block last carried during the step; empty if none
     int servo_steps = 0;              // control steps of the servo and insert replays reported
     long ticks = 0;                   // control periods the step lasted
@@ -49,7 +52,8 @@ class EpisodeSteps {
   bool open_ = false;
   Step step_;
   nlohmann::json steps_ = nlohmann::json::array();
-  std::vector<nlohmann::json> pending_failures_;  // failures reported before the first selection
+  std::vector<nlohmann::json> pending_failures_;
+  nlohmann::json next_features_;  // failures reported before the first selection
 };
 
 }  // namespace servotree::cli::eval

@@ -138,7 +138,7 @@ nlohmann::json EvalConfig::toJson() const {
   for (const Variant& v : variants) variants_json.push_back({{"name", v.name}, {"sets", v.sets}});
   return {{"format", "servotree-eval 1"}, {"tree", tree},       {"tree_id", tree_id},   {"tree_hash", tree_hash},
           {"scene", scene},               {"seeds", seeds},     {"demos", demos},       {"sets", sets},
-          {"variants", variants_json},    {"fault", fault},     {"flow", flow},
+          {"variants", variants_json},    {"fault", fault},     {"flow", flow}, {"features", features},
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
@@ -156,6 +156,7 @@ EvalConfig EvalConfig::fromJson(const nlohmann::json& j) {
     for (const nlohmann::json& v : j.at("variants")) c.variants.push_back({v.at("name"), v.at("sets")});
     c.fault = j.at("fault");
     c.flow = j.at("flow");
+    c.features = j.value("features", false);
     c.shard = {j.at("shard").at("index"), j.at("shard").at("count")};
     return c;
   } catch (const nlohmann::json::exception& e) {

@@ -33,6 +33,7 @@ struct EvalConfig {
   std::vector<Variant> variants;  ///< never empty: one variant "default" when none was given
   std::string fault;
   std::string flow = "dis";
+  bool features = false;  ///< --features: rows carry every candidate's distances; training.csv is written
   Shard shard;
 
   /// The episodes of the whole evaluation, seed-major: (seed, variant index).

@@ -183,6 +183,25 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
   return "";
 }
 
+// The learned distance's training set: per step, the followed (selected) candidate's three
+// distances and whether the step inserted its block. The other candidates were not followed, so
+// whether following them would have succeeded is unknown; they are left out.
+void writeTrainingSet(const fs::path& file, const std::vector<nlohmann::json>& rows) {
+  std::ostringstream out;
+  out << "# servotree eval --features: one line per step, the selected demo's distances; success = step inserted\n"
+      << "point_quality_m,colour_quality,reprojection,success\n";
+  out << std::setprecision(10);
+  for (const nlohmann::json& r : rows) {
+    if (!r.contains("features")) continue;
+    for (const nlohmann::json& f : r["features"]) {
+      if (f.value("name", "") != r.value("selected_demo", "") || !f["reprojection"].is_number()) continue;
+      out << f["point_quality_m"].get<double>() << "," << f["colour_quality"].get<double>() << ","
+          << f["reprojection"].get<double>() << "," << (r["verdict"] == "inserted" ? 1 : 0) << "\n";
+    }
+  }
+  writeAtomically(file, out.str());
+}
+
 }  // namespace
 
 Interval wilson(long successes, long n) {
@@ -290,6 +309,7 @@ std::string writeReport(const fs::path& dir, const EvalConfig& config, const std
   writeJsonLines(dir / "steps.jsonl", rows);
   writeAtomically(dir / "summary.json", summary.dump(2) + "\n");
   writeAtomically(dir / "summary.md", markdown(config, summary));
+  if (config.features) writeTrainingSet(dir / "training.csv", rows);
   return writePlots(dir, summary);
 }
 

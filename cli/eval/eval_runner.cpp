@@ -36,6 +36,7 @@ std::vector<std::string> childArguments(const EvalConfig& config, const RunOptio
                            "--flow", config.flow});
   if (!config.demos.empty()) args.insert(args.end(), {"--demos", config.demos});
   if (!config.fault.empty()) args.insert(args.end(), {"--fault", config.fault});
+  if (config.features) args.push_back("--features");
   for (const std::string& s : config.sets) args.insert(args.end(), {"--set", s});
   for (const std::string& s : config.variants[std::size_t(variant)].sets) args.insert(args.end(), {"--set", s});
   return args;

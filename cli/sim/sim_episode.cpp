@@ -15,6 +15,7 @@
 
 #include "../eval/episode_steps.hpp"
 #include "record_pool.hpp"
+#include "servotree/servo/ranking.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
@@ -95,6 +96,7 @@ class Episode : public SimEpisode {
     // Every report also goes to the step log the evaluation reads from --result.
     steps_ = std::make_unique<eval::EpisodeSteps>(*world_);
     context_->report = [this](const nodes::StepEvent& e) {
+      if (options_.features && e.kind == "select") steps_->setFeatures(candidateFeatures(e));
       steps_->onEvent(e);
       if (options_.quiet) return;
       std::cout << "[" << std::fixed << std::setprecision(1) << std::setw(5) << world_->time() << " s] "
@@ -158,6 +160,34 @@ class Episode : public SimEpisode {
   }
 
  private:
+  // Every candidate's three distances at this selection, as the learned distance takes them
+  // (servo::learnedInputs): ranked once more with the learned distance, which computes all
+  // three, on the view the selection just saw (the robot has not moved since). The network is
+  // a placeholder; only the distances are kept.
+  nlohmann::json candidateFeatures(const nodes::StepEvent& e) {
+    const nlohmann::json select = nlohmann::json::parse(e.json, nullptr, false);
+    if (select.is_discarded() || select.value("type", "") != "SelectDemo") return nullptr;
+    static const servo::Mlp placeholder = [] {
+      servo::Mlp mlp({3, 2, 1}, 0);
+      mlp.setInputNames({servo::kLearnedInputNames[0], servo::kLearnedInputNames[1], servo::kLearnedInputNames[2]});
+      return mlp;
+    }();
+    servo::SelectionParams params = context_->selection;
+    params.distance = servo::DistanceKind::Learned;
+    params.mlp = &placeholder;
+    params.keep_diagnostics = false;
+    params.filter.part = select.value("part", "grasp");
+    const servo::Observation live = robot_->observe();
+    const servo::Ranking ranking = servo::rankDemonstrations(live, context_->pool, *context_->flow, params);
+    nlohmann::json features = nlohmann::json::array();
+    for (const servo::CandidateScore& c : ranking.candidates) {
+      const Eigen::Vector3d x = servo::learnedInputs(c.point_quality, c.colour_quality, c.reprojection, params.outlier_m);
+      features.push_back({{"name", c.name}, {servo::kLearnedInputNames[0], x[0]}, {servo::kLearnedInputNames[1], x[1]},
+                          {servo::kLearnedInputNames[2], std::isfinite(x[2]) ? nlohmann::json(x[2]) : nlohmann::json()}});
+    }
+    return features;
+  }
+
   void writeVideoFrame() {
     const int side = 360;
     const sim::RenderedImages view = robot_->renderer().render(*world_, sim::sceneView(scene_, 480, side));

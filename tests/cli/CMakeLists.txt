@@ -27,7 +27,7 @@ add_test(NAME test_cli.OutOfTreePluginBuildsAgainstInstalledEngine
 if(TARGET servotree_sim)
   find_package(nlohmann_json 3 REQUIRED)
   set(eval_pool ${CMAKE_CURRENT_BINARY_DIR}/eval_pool)
-  add_executable(test_eval test_eval.cpp)
+  add_executable(test_eval test_eval.cpp test_eval_slurm.cpp)
   target_link_libraries(test_eval PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_eval PRIVATE
     SERVOTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SERVOTREE_BINARY_DIR="${PROJECT_BINARY_DIR}"
