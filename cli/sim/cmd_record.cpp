@@ -2,6 +2,9 @@
 // demonstration folder (docs/demo-format.md), optionally with a video for a person to watch; with
 // --seeds it records a pool of them (record_pool.hpp). In a tower scene the blocks above the one
 // recorded are taken off first, unrecorded.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -21,7 +24,54 @@ namespace {
 struct PoolOptions {
   std::string seeds, objects, jobs;
   bool dry_run = false;
+  bool depth_noise = false;
 };
+
+// "WxH", or the scene's wrist camera size when none was given. False when malformed.
+bool resolutionFor(const sim::SceneSpec& scene, const std::string& text, int& width, int& height) {
+  if (text.empty()) {
+    width = scene.wrist_camera.width_px;
+    height = scene.wrist_camera.height_px;
+    return true;
+  }
+  return sim_util::parseResolution(text, width, height);
+}
+
+// Whether this machine can render at all, tried in a child process: the pool forks its workers
+// and an EGL context does not survive fork(), so the parent must stay free of GL. Without a
+// device the set-up is invalid (exit 2), which no amount of expert episodes can fix.
+bool canRender(const sim::SceneSpec& scene, std::string& error) {
+  int fds[2];
+  if (::pipe(fds) != 0) return true;  // cannot tell: let the workers find out
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return true;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    int code = 0;
+    try {
+      sim::World world(scene, 0);
+      sim::Renderer renderer(world);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      [[maybe_unused]] const ssize_t written = ::write(fds[1], what.data(), what.size());
+      code = 3;
+    }
+    ::close(fds[1]);
+    ::_exit(code);
+  }
+  ::close(fds[1]);
+  char buffer[1024];
+  ssize_t n = 0;
+  while ((n = ::read(fds[0], buffer, sizeof buffer)) > 0) error.append(buffer, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
 
 int runPool(const std::string& scene_name, const std::string& out, const std::string& resolution, bool seeds_given,
             const PoolOptions& pool_options) {
@@ -48,12 +98,18 @@ int runPool(const std::string& scene_name, const std::string& out, const std::st
     return kInvalidInput;
   }
   request.workers = static_cast<int>(workers);
-  if (!sim_util::parseResolution(resolution, request.settings.width_px, request.settings.height_px)) {
-    std::cerr << "servotree record: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
-    return kInvalidInput;
-  }
   try {
     const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    if (!resolutionFor(scene, resolution, request.settings.width_px, request.settings.height_px)) {
+      std::cerr << "servotree record: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
+      return kInvalidInput;
+    }
+    request.settings.depth_noise = pool_options.depth_noise;
+    std::string render_error;
+    if (!pool_options.dry_run && !canRender(scene, render_error)) {
+      std::cerr << "servotree record: " << render_error << "\n";
+      return kInvalidInput;
+    }
     std::vector<std::string> objects;
     const std::string objects_text = pool_options.objects.empty() ? "all" : pool_options.objects;
     if (!pool::parseObjectList(objects_text, scene, objects, error)) {
@@ -85,14 +141,15 @@ int runRecord(const std::vector<std::string>& raw_args) {
       args.push_back(a);
     }
   }
-  std::string scene_name = "shape_sorting", object, seed_text = "0", out, resolution = "256x256", video;
+  std::string scene_name = "shape_sorting", object, seed_text = "0", out, resolution, video, depth_noise = "off";
   bool overwrite = false, keep_failed = false;
   PoolOptions pool_options;
   ArgParser parser("servotree record --object NAME --seed N --out DIR [options]\n"
                    "       servotree record --seeds A-B --objects all|NAME,... --out POOL [-j N] [options]",
                    "Runs the scripted expert on one block of a simulated scene and saves the episode\n"
                    "as a demonstration folder (docs/demo-format.md). Exit status: 0 saved, 1 the expert\n"
-                   "failed (nothing saved unless --keep-failed), 2 invalid input.\n"
+                   "failed (nothing saved unless --keep-failed), 2 invalid input or set-up (e.g. no EGL\n"
+                   "device to render with).\n"
                    "With --seeds, records a pool: one demo per seed and block in POOL/<object>_<seed>,\n"
                    "listed in POOL/index.json. A rerun keeps the complete demos and records the rest.\n"
                    "Exit status: 0 every demo present, 1 some expert episode failed, 2 invalid input.\n"
@@ -103,7 +160,9 @@ int runRecord(const std::vector<std::string>& raw_args) {
   parser.option("--object", &object, "NAME", "block to pick and insert (e.g. square, circle, triangle)");
   parser.option("--seed", &seed_text, "N", "scene seed (default 0)");
   parser.option("--out", &out, "DIR", "demonstration folder to create (a pool: the pool's folder)");
-  parser.option("--resolution", &resolution, "WxH", "wrist camera resolution (default 256x256)");
+  parser.option("--resolution", &resolution, "WxH", "wrist camera resolution (default: the scene's wrist_camera size)");
+  parser.option("--depth-noise", &depth_noise, "off|d435",
+                "depth as rendered (off, the default) or with the D435-like noise model (d435)");
   parser.option("--video", &video, "FILE.mp4", "also write a video: scene camera and wrist camera side by side");
   parser.flag("--overwrite", &overwrite, "replace an existing demonstration folder");
   parser.flag("--keep-failed", &keep_failed, "save the episode even when the expert failed");
@@ -112,6 +171,14 @@ int runRecord(const std::vector<std::string>& raw_args) {
   parser.option("--jobs", &pool_options.jobs, "N", "pool: worker processes, also -j N (default 1)");
   parser.flag("--dry-run", &pool_options.dry_run, "pool: list what would be recorded or kept, record nothing");
   if (auto exit_code = parser.parseOrExit(args, "servotree record")) return *exit_code;
+  sim::DepthNoiseSpec noise;
+  try {
+    noise = sim::parseDepthNoise(depth_noise);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "servotree record: --depth-noise: " << e.what() << "\n";
+    return kInvalidInput;
+  }
+  pool_options.depth_noise = noise.enabled;
   // Whether an option was given at all: `--seeds ''` is a pool with a bad seed list.
   auto given = [&args](const std::string& name) {
     return std::any_of(args.begin(), args.end(), [&name](const std::string& a) {
@@ -148,7 +215,7 @@ int runRecord(const std::vector<std::string>& raw_args) {
     std::cerr << "servotree record: --seed '" << seed_text << "' is not a non-negative integer\n";
     return kInvalidInput;
   }
-  if (!sim_util::parseResolution(resolution, width, height)) {
+  if (!resolution.empty() && !sim_util::parseResolution(resolution, width, height)) {
     std::cerr << "servotree record: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
     return kInvalidInput;
   }
@@ -159,9 +226,11 @@ int runRecord(const std::vector<std::string>& raw_args) {
   try {
     const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
     scene.blockIndex(object);  // unknown object: SceneError listing the blocks
+    resolutionFor(scene, resolution, width, height);
     sim::RecordOptions options;
     options.width_px = width;
     options.height_px = height;
+    options.depth_noise = noise;
     cv::VideoWriter writer;
     if (!video.empty()) {
       const int side = 360;
@@ -196,6 +265,10 @@ int runRecord(const std::vector<std::string>& raw_args) {
     std::cout << "saved " << out << "\n";
     return rec.result.success ? kSuccess : kFailure;
   } catch (const sim::SceneError& e) {
+    std::cerr << "servotree record: " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const sim::RenderError& e) {
+    // No GL device is a set-up problem, not an expert failure.
     std::cerr << "servotree record: " << e.what() << "\n";
     return kInvalidInput;
   } catch (const std::exception& e) {

@@ -23,14 +23,15 @@ const char* kSimUsage =
     "       servotree sim servo-check --object NAME [--trials N] [--seed N] [--flow SPEC] ...\n";
 
 int snapshot(const std::vector<std::string>& args) {
-  std::string scene_name = "shape_sorting", seed_text = "0", out, resolution = "640x480";
+  std::string scene_name = "shape_sorting", seed_text = "0", out, resolution;
   bool wrist = false, mask = false;
   ArgParser parser("servotree sim snapshot --scene NAME --seed N --out FILE.png [options]",
                    "Renders one picture of a scene as it starts for a seed.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene name in sim/scenes or a scene file (default shape_sorting)");
   parser.option("--seed", &seed_text, "N", "scene seed (default 0)");
   parser.option("--out", &out, "FILE.png", "image to write");
-  parser.option("--resolution", &resolution, "WxH", "image size (default 640x480)");
+  parser.option("--resolution", &resolution, "WxH",
+                "image size (default 640x480; with --wrist the scene's wrist_camera size)");
   parser.flag("--wrist", &wrist, "the wrist camera instead of the scene camera");
   parser.flag("--mask", &mask, "write the object-id mask (ids scaled for viewing) instead of colour");
   if (auto exit_code = parser.parseOrExit(args, "servotree sim snapshot")) return *exit_code;
@@ -44,12 +45,16 @@ int snapshot(const std::vector<std::string>& args) {
     std::cerr << "servotree sim snapshot: --seed '" << seed_text << "' is not a non-negative integer\n";
     return kInvalidInput;
   }
-  if (!sim_util::parseResolution(resolution, width, height)) {
+  if (!resolution.empty() && !sim_util::parseResolution(resolution, width, height)) {
     std::cerr << "servotree sim snapshot: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
     return kInvalidInput;
   }
   try {
     const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    if (resolution.empty()) {
+      width = wrist ? scene.wrist_camera.width_px : 640;
+      height = wrist ? scene.wrist_camera.height_px : 480;
+    }
     sim::World world(scene, seed);
     world.stepFor(0.25);  // let the blocks settle
     sim::Renderer renderer(world);
@@ -70,6 +75,9 @@ int snapshot(const std::vector<std::string>& args) {
     return kSuccess;
   } catch (const sim::SceneError& e) {
     std::cerr << "servotree sim snapshot: " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const sim::RenderError& e) {
+    std::cerr << "servotree sim snapshot: " << e.what() << "\n";  // no GL device: the set-up, exit 2
     return kInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "servotree sim snapshot: " << e.what() << "\n";

@@ -22,7 +22,7 @@
 
 #include "command.hpp"
 #include "recording_to_demo.hpp"
-#include "servo_check.hpp"
+#include "servotree/checks/servo_trial.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/recorder.hpp"
@@ -125,7 +125,7 @@ void takeOff(sim::SimRobot& robot, const std::vector<std::string>& blocks) {
   const robot::CommandResult home = robot.commandTcp(robot::TcpTarget::fullPose(T_base_home));
   if (!home) throw TakeOffFailed("back to the home pose after the take-off: " + home.error);
   int periods = 0;
-  const robot::MotionReport report = sim_util::advanceUntilSettled(robot, kMaxPeriodsToHome, periods);
+  const robot::MotionReport report = checks::advanceUntilSettled(robot, kMaxPeriodsToHome, periods);
   if (report.state != robot::MotionState::kReached)
     throw TakeOffFailed("back to the home pose after the take-off: robot " + std::string(robot::toString(report.state)) +
                         (report.message.empty() ? "" : ": " + report.message));
@@ -473,6 +473,7 @@ JobResult recordJob(const sim::SceneSpec& scene, const PoolJob& job, const PoolS
     sim::RecordOptions options;
     options.width_px = settings.width_px;
     options.height_px = settings.height_px;
+    options.depth_noise.enabled = settings.depth_noise;
     takeBlocksAboveOffFirst(options, scene, job.seed, job.object);
     const sim::Recording rec = sim::recordExpertEpisode(scene, job.seed, job.object, options);
     r.frames = rec.frames.size();
@@ -547,6 +548,7 @@ void writeIndex(const fs::path& pool, const PoolSettings& settings, const sim::S
   index["format_version"] = kIndexFormatVersion;
   index["scene"] = settings.scene;
   index["resolution"] = {{"width", settings.width_px}, {"height", settings.height_px}};
+  index["depth_noise"] = settings.depth_noise ? "d435" : "off";
   index["demo_format_version"] = servo::kDemoFormatVersion;
   index["summary"] = {{"demos", entries.size()},
                       {"present", present},
@@ -586,6 +588,7 @@ std::optional<PoolIndex> readIndex(const fs::path& pool) {
     index.settings.scene = j.at("scene").get<std::string>();
     index.settings.width_px = j.at("resolution").at("width").get<int>();
     index.settings.height_px = j.at("resolution").at("height").get<int>();
+    index.settings.depth_noise = j.value("depth_noise", std::string("off")) == "d435";  // older pools: exact depth
     for (const Json& d : j.at("demos")) {
       IndexEntry e;
       e.job.name = d.at("name").get<std::string>();
@@ -639,10 +642,12 @@ int recordPool(const sim::SceneSpec& scene, const PoolRequest& request) {
     std::cerr << cmd << "warning: " << e.what() << " (ignored; the index is written again)\n";
   }
   if (old && (old->settings.scene != settings.scene || old->settings.width_px != settings.width_px ||
-              old->settings.height_px != settings.height_px)) {
+              old->settings.height_px != settings.height_px || old->settings.depth_noise != settings.depth_noise)) {
+    auto noise = [](bool on) { return on ? ", depth noise d435" : ""; };
     std::cerr << cmd << (dir / kIndexFile).string() << ": this pool holds scene '" << old->settings.scene << "' at "
-              << old->settings.width_px << "x" << old->settings.height_px << "; this run asks for scene '"
-              << settings.scene << "' at " << settings.width_px << "x" << settings.height_px
+              << old->settings.width_px << "x" << old->settings.height_px << noise(old->settings.depth_noise)
+              << "; this run asks for scene '" << settings.scene << "' at " << settings.width_px << "x"
+              << settings.height_px << noise(settings.depth_noise)
               << " (use another --out, or the pool's settings)\n";
     return kInvalidInput;
   }

@@ -57,6 +57,7 @@ struct PoolSettings {
   std::string scene;  ///< the scene's name (what the demos' `task` says)
   int width_px = 256;
   int height_px = 256;
+  bool depth_noise = false;  ///< depth rendered with the D435-like noise model (--depth-noise d435)
 };
 
 enum class JobStatus { kPending, kOk, kExpertFailed, kError };

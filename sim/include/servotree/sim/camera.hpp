@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "servotree/robot/observation.hpp"
 #include "servotree/sim/renderer.hpp"
@@ -39,6 +40,11 @@ struct DepthNoiseSpec {
   double edge_step_m = 0.02;           ///< depth jump that counts as an edge
   double edge_dropout_probability = 0.4;
 };
+
+/// The command line's --depth-noise: "off" (exact depth, the default of every command and of
+/// the measured figures) or "d435" (the model above with its defaults). Throws
+/// std::invalid_argument naming the text otherwise.
+DepthNoiseSpec parseDepthNoise(const std::string& text);
 
 /// Applies the noise model in place, drawing from `seed` (same seed, same noise).
 void applyDepthNoise(cv::Mat& depth_m, const robot::CameraIntrinsics& intrinsics, const DepthNoiseSpec& spec,
