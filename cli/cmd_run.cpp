@@ -74,6 +74,7 @@ int runTree(const std::vector<std::string>& raw_args) {
   parser.option("--video", &sim.video, "FILE.mp4", "with --sim: scene and wrist camera side by side");
   parser.option("--result", &sim.result, "FILE.json", "with --sim: write the verdict per block and the tree's status");
   parser.option("--flow", &sim.flow, "SPEC", "with --sim: the optical flow (default dis)");
+  parser.option("--depth-noise", &sim.depth_noise, "off|d435", "with --sim: exact depth (off, the default) or D435-like noise");
   parser.flag("--quiet", &sim.quiet, "with --sim: no line per step");
   parser.flag("--features", &sim.features, "with --result: every step's candidates with all three distances (training data)");
   parser.flag("--log", &log, "print every status change to stderr");

@@ -22,6 +22,7 @@ struct SimRunOptions {
   std::string video;         ///< --video FILE.mp4
   std::string result;        ///< --result FILE.json
   std::string flow = "dis";  ///< --flow SPEC
+  std::string depth_noise = "off";  ///< --depth-noise off|d435 (sim::parseDepthNoise)
   bool quiet = false;        ///< no per-step lines
   /// --features: each step of --result also lists every candidate's three distances (the
   /// learned distance's inputs), for training it; costs one more ranking per selection.

@@ -91,6 +91,7 @@ class Episode : public SimEpisode {
     sim::SimRobotOptions robot_options;
     robot_options.image_width_px = context_->pool[0].demo.intrinsics.width;
     robot_options.image_height_px = context_->pool[0].demo.intrinsics.height;
+    robot_options.depth_noise = sim::parseDepthNoise(options.depth_noise);  // std::invalid_argument: exit 2
     robot_ = std::make_unique<sim::SimRobot>(*world_, robot_options);
     context_->robot = robot_.get();
     // Every report also goes to the step log the evaluation reads from --result.
