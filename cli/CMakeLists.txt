@@ -13,6 +13,7 @@ endforeach()
 # Helpers of the commands, not commands of their own: record's pools, run's simulated episode.
 if(TARGET servotree_sim)
   target_sources(servotree PRIVATE sim/record_pool.cpp sim/sim_episode.cpp)
+  target_link_libraries(servotree PRIVATE servotree_checks)
   # The evaluation (docs/eval.md): runs simulated episodes, scores and summarises them.
   find_package(nlohmann_json 3 REQUIRED)
   file(GLOB eval_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp)

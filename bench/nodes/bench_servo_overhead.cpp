@@ -12,7 +12,6 @@
 
 #include "bench_registry.hpp"
 #include "machine_load.hpp"
-#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/servo/sequence_tracker.hpp"
 #include "sim_rig.hpp"
 
@@ -38,14 +37,13 @@ std::string selectDemo(SimRig& rig) {
 bool driveTracker(robot::Robot& robot, servo::SequenceTracker& tracker, int max_ticks) {
   robot::MotionState last = robot::MotionState::kIdle;
   for (int tick = 0; tick < max_ticks; ++tick) {
-    const servo::TrackerAction a = tracker.step(nodes::toServoObservation(robot.observe(), last != robot::MotionState::kMoving));
+    const servo::TrackerAction a = tracker.step(robot.observe());
     if (a.kind == servo::TrackerActionKind::Done) return true;
     if (a.kind == servo::TrackerActionKind::Failed) return false;
     if (a.kind == servo::TrackerActionKind::MoveTcp && !robot.commandTcp(robot::TcpTarget::fullPose(a.T_base_tcp_goal)))
       return false;
     if (a.kind == servo::TrackerActionKind::SetGripper)
-      robot.commandGripper(a.gripper == servo::GripperCommand::Close ? robot::GripperCommand::kClose
-                                                                     : robot::GripperCommand::kOpen);
+      robot.commandGripper(a.gripper);
     last = robot.advance().state;
     if (last == robot::MotionState::kFault || last == robot::MotionState::kBlocked) return false;
   }

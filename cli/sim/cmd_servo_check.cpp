@@ -15,8 +15,8 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "recording_to_demo.hpp"
-#include "part_replay_check.hpp"
-#include "servo_check.hpp"
+#include "servotree/checks/part_replay_trial.hpp"
+#include "servotree/checks/servo_trial.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "sim_cli_util.hpp"
 
@@ -65,7 +65,7 @@ std::string jsonNumber(double v) {
 template <typename DemoFor, typename LiveFor>
 int runPartsCheck(const sim::SceneSpec& scene, const std::string& object, const std::vector<std::string>& parts,
                   std::uint64_t trials, std::uint64_t seed, bool scene_per_trial, servo::OpticalFlow& flow,
-                  sim_util::PartReplayParams params, const std::optional<sim::FaultSpec>& fault, DemoFor& demoFor,
+                  checks::PartReplayParams params, const std::optional<sim::FaultSpec>& fault, DemoFor& demoFor,
                   LiveFor& liveFor, const std::vector<Eigen::Isometry3d>& demo_block_poses, const std::string& json) {
   std::string part_list;
   for (const std::string& p : parts) part_list += (part_list.empty() ? "" : ",") + p;
@@ -84,14 +84,14 @@ int runPartsCheck(const sim::SceneSpec& scene, const std::string& object, const 
       params.fault = *fault;
       params.fault->seed = fault->seed * 1000003u + t;
     }
-    const sim_util::PartReplayResult r =
-        sim_util::runPartReplayTrial(scene, demo, parts, object, flow, params, liveFor(t, scene_seed), seed, static_cast<int>(t));
+    const checks::PartReplayResult r =
+        checks::runPartReplayTrial(scene, demo, parts, object, flow, params, liveFor(t, scene_seed), seed, static_cast<int>(t));
     grasped += r.grasped;
     ++verdicts[r.verdict];
     std::ostringstream kf;
-    for (const sim_util::KeyframeError& e : r.keyframes) {
+    for (const checks::KeyframeError& e : r.keyframes) {
       ++keyframes;
-      const bool ok = sim_util::withinTolerance(e);
+      const bool ok = checks::withinTolerance(e);
       if (e.tight()) {
         ++tight;
         tight_outside += !ok;
@@ -118,7 +118,7 @@ int runPartsCheck(const sim::SceneSpec& scene, const std::string& object, const 
          << ", \"failed_part\": " << jsonString(r.failed_part) << ", \"reason\": " << jsonString(r.reason)
          << ", \"ticks\": " << r.ticks << ", \"keyframes\": [";
     for (std::size_t i = 0; i < r.keyframes.size(); ++i) {
-      const sim_util::KeyframeError& e = r.keyframes[i];
+      const checks::KeyframeError& e = r.keyframes[i];
       rows << (i ? ", " : "") << "{\"part\": " << jsonString(e.part) << ", \"frame\": " << e.frame
            << ", \"anchor\": \"" << (e.place ? "place" : "object") << "\", \"threshold\": " << jsonNumber(e.threshold)
            << ", \"threshold_used\": " << jsonNumber(e.threshold_used) << ", \"loss\": " << jsonNumber(e.loss)
@@ -227,7 +227,7 @@ int runServoCheck(const std::vector<std::string>& args) {
     std::cerr << "servotree sim servo-check: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
     return kInvalidInput;
   }
-  sim_util::LiveSceneSpec live_spec;
+  checks::LiveSceneSpec live_spec;
   if (!move_block_text.empty()) {
     const std::size_t comma = move_block_text.find(',');
     double turn_deg = 0;
@@ -307,18 +307,18 @@ int runServoCheck(const std::vector<std::string>& args) {
     };
 
     const auto liveFor = [&](std::uint64_t t, std::uint64_t scene_seed) {
-      sim_util::LiveSceneSpec spec = live_spec;
+      checks::LiveSceneSpec spec = live_spec;
       if (!live_seed_text.empty())
         spec.seed_offset = static_cast<std::int64_t>(live_seed + t) - static_cast<std::int64_t>(scene_seed);
       return spec;
     };
     if (!parts.empty()) {
-      sim_util::PartReplayParams replay;
+      checks::PartReplayParams replay;
       replay.sequence.servo.match = match;
       return runPartsCheck(scene, object, parts, trials, seed, scene_per_trial, *flow, replay, fault, demoFor, liveFor,
                            demo_block_poses, json);
     }
-    sim_util::TrialParams params;
+    checks::TrialParams params;
     params.threshold = threshold;
     params.servo.match = match;
     // As in a replay (SequenceParams::no_relaxation_at_or_below): a tight threshold is kept.
@@ -326,7 +326,7 @@ int runServoCheck(const std::vector<std::string>& args) {
     std::cout << "servo check: " << scene.name << ", " << object << ", " << trials << " trials, seed " << seed
               << ", flow " << flow->spec().toString() << ", start offset up to " << max_offset_m * 100 << " cm and "
               << max_yaw_deg << " deg, threshold " << threshold << "\n";
-    std::vector<sim_util::TrialResult> results;
+    std::vector<checks::TrialResult> results;
     std::vector<double> steps_ok, steps_all, err_mm, yaw_deg;
     int ok = 0, converged_outside = 0;
     std::ostringstream trials_json;
@@ -337,13 +337,13 @@ int runServoCheck(const std::vector<std::string>& args) {
       std::size_t frame = 0;
       if (!target_text.empty()) {
         std::uint64_t k = 0;
-        const std::vector<std::size_t> targets = sim_util::servoedKeyframes(demo, *flow);
+        const std::vector<std::size_t> targets = checks::servoedKeyframes(demo, *flow);
         if (!sim_util::parseSeed(target_text, k) || k >= targets.size())
           throw std::runtime_error("--target " + target_text + ": demo '" + demo.name + "' has " +
                                    std::to_string(targets.size()) + " servo targets in its grasp part");
         frame = targets[k];
       } else if (keyframe_text.empty()) {
-        frame = sim_util::firstServoedKeyframe(demo, *flow);
+        frame = checks::firstServoedKeyframe(demo, *flow);
       } else {
         const std::vector<std::size_t> keyframes = demo.keyframeIndices();
         if (keyframe >= keyframes.size())
@@ -351,11 +351,11 @@ int runServoCheck(const std::vector<std::string>& args) {
                                    std::to_string(keyframes.size()) + " keyframes");
         frame = keyframes[keyframe];
       }
-      const sim_util::TrialOffset offset =
-          sim_util::trialOffset(seed, static_cast<int>(t), max_offset_m, max_yaw_deg * M_PI / 180);
-      const sim_util::TrialResult r = sim_util::runServoTrial(scene, demo, frame, object, offset, *flow, params,
+      const checks::TrialOffset offset =
+          checks::trialOffset(seed, static_cast<int>(t), max_offset_m, max_yaw_deg * M_PI / 180);
+      const checks::TrialResult r = checks::runServoTrial(scene, demo, frame, object, offset, *flow, params,
                                                               liveFor(t, scene_seed), seed, static_cast<int>(t));
-      const bool success = sim_util::trialSucceeded(r);
+      const bool success = checks::trialSucceeded(r);
       ok += success;
       converged_outside += r.converged && !success;
       steps_all.push_back(r.steps);

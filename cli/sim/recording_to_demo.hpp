@@ -4,7 +4,6 @@
 
 #include <string>
 
-#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/keyframes.hpp"
 #include "servotree/sim/recorder.hpp"
@@ -19,12 +18,12 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
   demo.task = rec.scene;
   demo.scene_seed = rec.seed;
   demo.target_object = rec.object;
-  demo.intrinsics = nodes::toServoIntrinsics(rec.intrinsics);
+  demo.intrinsics = rec.intrinsics;
   demo.T_tcp_cam = rec.T_tcp_cam;
   for (const sim::RecordedFrame& f : rec.frames) {
     servo::DemoFrame d;
     d.T_base_tcp = f.observation.T_base_tcp;
-    d.gripper_command = f.gripper_close_command ? servo::GripperCommand::Close : servo::GripperCommand::Open;
+    d.gripper_command = f.gripper_close_command ? servo::GripperCommand::kClose : servo::GripperCommand::kOpen;
     d.gripper_width_m = f.observation.gripper_width_m;
     d.part = f.part;
     d.rgb = f.observation.rgb;

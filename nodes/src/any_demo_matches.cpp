@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "servotree/nodes/robot_servo.hpp"
 
 namespace servotree::nodes {
 
@@ -19,7 +18,7 @@ bt::PortsList AnyDemoMatches::providedPorts() {
 bt::NodeStatus AnyDemoMatches::tick() {
   const double max_score = prepareRanking();
   TaskContext& ctx = context();
-  const servo::Observation live = toServoObservation(arm().observe());
+  const servo::Observation live = arm().observe();
   servo::Ranking ranking;
   try {
     ranking = ranker_.rank(ctx, live, ctx.selections);

@@ -42,7 +42,7 @@ bt::NodeStatus Grasp::step() {
       emitStep("grasp", "holding (width " + width_text + ")", JsonObject().add("width_m", width_m).add("holding", true));
       return bt::NodeStatus::SUCCESS;
     }
-    if (width_m >= ctx.held_max_m) return fail("the fingers did not close (width " + width_text + ")");
+    if (width_m >= ctx.held.max_m) return fail("the fingers did not close (width " + width_text + ")");
     return fail("closed on nothing (width " + width_text + ")");
   }
   if (periods_ >= ctx.sequence.gripper_timeout_ticks)

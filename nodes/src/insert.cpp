@@ -99,7 +99,7 @@ bt::NodeStatus Insert::stepPart() {
       return fail(total_ticks_ == 1 ? "nothing held at the start of the insert (width " + width + ")"
                                     : "dropped while carrying (width " + width + ")");
     }
-    if (tick.action.kind == servo::TrackerActionKind::SetGripper && tick.action.gripper == servo::GripperCommand::Open)
+    if (tick.action.kind == servo::TrackerActionKind::SetGripper && tick.action.gripper == servo::GripperCommand::kOpen)
       released_ = true;
   }
   if (tick.failed()) return fail(what + ": " + tick.error);

@@ -18,9 +18,9 @@ bt::NodeStatus IsHolding::tick() {
     if (changed) emitStep("check", "holding (" + width + ")", JsonObject().add("width_m", width_m).add("holding", true));
     return bt::NodeStatus::SUCCESS;
   }
-  const std::string why = width_m >= ctx.held_max_m ? "the gripper is open" : "the fingers are closed on nothing";
-  return fail("not holding: " + why + " (" + width + ", held between " + formatShort(ctx.held_min_m * 1000.0) +
-                  " and " + formatShort(ctx.held_max_m * 1000.0) + " mm)",
+  const std::string why = width_m >= ctx.held.max_m ? "the gripper is open" : "the fingers are closed on nothing";
+  return fail("not holding: " + why + " (" + width + ", held between " + formatShort(ctx.held.min_m * 1000.0) +
+                  " and " + formatShort(ctx.held.max_m * 1000.0) + " mm)",
               changed);
 }
 

@@ -1,6 +1,5 @@
 #include "servotree/nodes/objects_on_table.hpp"
 
-#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/servo/table_clusters.hpp"
 
 namespace servotree::nodes {
@@ -14,8 +13,7 @@ bt::NodeStatus ObjectsOnTable::tick() {
   const int min_count = input<int>("min_count");
   if (min_count < 1) invalid("min_count must be at least 1, got " + std::to_string(min_count));
   const robot::Observation o = arm().observe();
-  const servo::Observation live = toServoObservation(o);
-  const servo::TableSegmentation seen = servo::segmentTable(live.view(), o.T_base_tcp * o.T_tcp_cam, {});
+  const servo::TableSegmentation seen = servo::segmentTable(servo::rgbdView(o), o.T_base_tcp * o.T_tcp_cam, {});
   const int count = static_cast<int>(seen.clusters.size());
   output("count", count);
   JsonObject json;

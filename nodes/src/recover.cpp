@@ -9,7 +9,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "servotree/nodes/pool_ranking.hpp"
-#include "servotree/nodes/robot_servo.hpp"
 
 namespace servotree::nodes {
 
@@ -174,7 +173,7 @@ bt::NodeStatus Recover::moveTo(const Eigen::Isometry3d& T_base_tcp, Phase phase)
 }
 
 bt::NodeStatus Recover::arrived() {
-  const servo::Observation live = toServoObservation(arm().observe());
+  const servo::Observation live = arm().observe();
   switch (phase_) {
     case Phase::Lifting:
       // The lifted view looks down where the fingers were, where a dropped block lies.
@@ -234,7 +233,7 @@ std::optional<bt::NodeStatus> Recover::rankHere(const servo::Observation& live, 
 void Recover::collectClusters(const servo::Observation& live, const std::string& where) {
   servo::TableSegmentation seg;
   try {
-    seg = servo::segmentTable(live.view(), live.T_base_tcp * live.T_tcp_cam);
+    seg = servo::segmentTable(servo::rgbdView(live), live.T_base_tcp * live.T_tcp_cam);
   } catch (const std::invalid_argument& e) {
     arm().halt();
     invalid(e.what());

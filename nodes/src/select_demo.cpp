@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "servotree/nodes/robot_servo.hpp"
 
 namespace servotree::nodes {
 
@@ -22,7 +21,7 @@ bt::NodeStatus SelectDemo::tick() {
   const double max_score = prepareRanking();
 
   TaskContext& ctx = context();
-  const servo::Observation live = toServoObservation(arm().observe());
+  const servo::Observation live = arm().observe();
   servo::Ranking ranking;
   try {
     ranking = ranker_.rank(ctx, live, ctx.selections++);

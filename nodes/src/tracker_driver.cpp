@@ -1,6 +1,5 @@
 #include "servotree/nodes/tracker_driver.hpp"
 
-#include "servotree/nodes/robot_servo.hpp"
 
 namespace servotree::nodes {
 
@@ -20,8 +19,7 @@ DriverTick TrackerDriver::tick() {
     t.error = error_;
     return t;
   }
-  const bool at_rest = last_motion_.state != robot::MotionState::kMoving;
-  t.action = tracker_->step(toServoObservation(robot_->observe(), at_rest));
+  t.action = tracker_->step(robot_->observe());
   switch (t.action.kind) {
     case servo::TrackerActionKind::Done: return t;
     case servo::TrackerActionKind::Failed:
@@ -40,8 +38,7 @@ DriverTick TrackerDriver::tick() {
       break;
     }
     case servo::TrackerActionKind::SetGripper:
-      robot_->commandGripper(t.action.gripper == servo::GripperCommand::Close ? robot::GripperCommand::kClose
-                                                                               : robot::GripperCommand::kOpen);
+      robot_->commandGripper(t.action.gripper);
       break;
     case servo::TrackerActionKind::Wait: break;
   }

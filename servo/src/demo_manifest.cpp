@@ -159,8 +159,8 @@ void parseManifest(const json& doc, const std::string& where, Demonstration& dem
     DemoFrame frame;
     frame.T_base_tcp = poseField(f, "T_base_tcp", at);
     const std::string command = stringField(f, "gripper_command", at);
-    if (command == "open") frame.gripper_command = GripperCommand::Open;
-    else if (command == "close") frame.gripper_command = GripperCommand::Close;
+    if (command == "open") frame.gripper_command = GripperCommand::kOpen;
+    else if (command == "close") frame.gripper_command = GripperCommand::kClose;
     else fail(at, "field 'gripper_command' is \"" + command + "\", expected \"open\" or \"close\"");
     frame.gripper_width_m = numberField(f, "gripper_width_m", at);
     if (frame.gripper_width_m < 0.0) fail(at, "field 'gripper_width_m' must not be negative");

@@ -17,10 +17,6 @@ namespace fs = std::filesystem;
 using detail::demoErrorPrefix;
 using detail::framePath;
 
-const char* toString(GripperCommand command) {
-  return command == GripperCommand::Close ? "close" : "open";
-}
-
 const char* toString(MaskAnchor anchor) {
   return anchor == MaskAnchor::Place ? "place" : "object";
 }

@@ -143,7 +143,7 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
 
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
                       const MatchParams& params) {
-  const RgbdView live_view = live.view();
+  const RgbdView live_view = rgbdView(live);
   checkRgbdView(live_view, "live observation");
   if (live.rgb.size() != demo.view.rgb.size())
     throw std::invalid_argument("live observation is " + std::to_string(live.rgb.cols) + "x" +

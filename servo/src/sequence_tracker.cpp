@@ -56,7 +56,7 @@ SequenceTracker::SequenceTracker(const Demonstration& demo, const std::string& p
   const std::vector<std::size_t> servoed = servoedFrames(demo, frames);
   for (std::size_t k : servoed) {
     const DemoFrame& f = demo.frames[k];
-    if (f.gripper_command == GripperCommand::Close && f.mask_anchor == MaskAnchor::Object)
+    if (f.gripper_command == GripperCommand::kClose && f.mask_anchor == MaskAnchor::Object)
       throw std::invalid_argument("demo '" + demo.name + "' frame " + std::to_string(k) + " (part '" + part +
                                   "'): its mask shows the object held in the fingers, which moves with the camera, so "
                                   "it cannot be servoed to; record the demo again (format 2 masks the place instead)");
@@ -75,7 +75,7 @@ SequenceTracker::SequenceTracker(const Demonstration& demo, const std::string& p
     } else if (is_servoed) {
       // A later servo target is first approached by replay, then servoed to precisely.
       if (k != frames.front()) plan_.push_back({PlanItem::Kind::Replay, k});
-      plan_.push_back({PlanItem::Kind::Servo, k, GripperCommand::Open, keyframeThreshold(demo, k, params_.thresholds)});
+      plan_.push_back({PlanItem::Kind::Servo, k, GripperCommand::kOpen, keyframeThreshold(demo, k, params_.thresholds)});
       // The converged step's last small correction is executed before the fingers move.
       if (isBeforeGripperChange(demo, k)) plan_.push_back({PlanItem::Kind::Replay, k});
       if (!keyframes_) DemoKeyframe::fromDemo(demo, k);  // checks now that its images are loaded

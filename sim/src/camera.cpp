@@ -52,7 +52,7 @@ void applyDepthNoise(cv::Mat& depth, const robot::CameraIntrinsics& k, const Dep
   CV_Assert(depth.type() == CV_32FC1);
   Rng rng(seed);
   const cv::Mat clean = depth.clone();
-  const double scale = s.subpixel_px / (k.fx_px * s.baseline_m);
+  const double scale = s.subpixel_px / (k.fx * s.baseline_m);
   for (int r = 0; r < depth.rows; ++r) {
     float* row = depth.ptr<float>(r);
     for (int c = 0; c < depth.cols; ++c) {

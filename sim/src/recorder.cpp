@@ -21,7 +21,7 @@ cv::Mat placeMask(const RenderedImages& images, const robot::CameraIntrinsics& K
     for (int u = 0; u < mask.cols; ++u) {
       if (ids[u] != kBoxId || !(depth[u] > 0.0f)) continue;
       const double z = depth[u];
-      const Eigen::Vector3d p_cam((u - K.cx_px) * z / K.fx_px, (v - K.cy_px) * z / K.fy_px, z);
+      const Eigen::Vector3d p_cam((u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z);
       const Eigen::Vector3d p_base = T_base_cam * p_cam;
       if (p_base.z() < lid_top_z_m - lid_thickness_m - 1e-3) continue;
       if ((p_base.head<2>() - hole_xy).norm() <= radius_m) out[u] = 255;

@@ -94,11 +94,11 @@ struct Target {
 
 robot::CameraIntrinsics d435Intrinsics(int w, int h, double fx_per_width) {
   robot::CameraIntrinsics k;
-  k.width_px = w;
-  k.height_px = h;
-  k.fx_px = k.fy_px = fx_per_width * w;
-  k.cx_px = (w - 1) / 2.0;
-  k.cy_px = (h - 1) / 2.0;
+  k.width = w;
+  k.height = h;
+  k.fx = k.fy = fx_per_width * w;
+  k.cx = (w - 1) / 2.0;
+  k.cy = (h - 1) / 2.0;
   return k;
 }
 
@@ -285,12 +285,12 @@ struct Renderer::Impl {
 
   RenderedImages render(const World& world, const CameraView& view, const SceneSpec& scene) {
     const auto& k = view.intrinsics;
-    if (k.width_px <= 0 || k.height_px <= 0 || k.fx_px <= 0 || k.fy_px <= 0)
+    if (k.width <= 0 || k.height <= 0 || k.fx <= 0 || k.fy <= 0)
       throw std::invalid_argument("renderer: camera intrinsics must have positive size and focal lengths");
     if (!(view.near_m > 0 && view.far_m > view.near_m))
       throw std::invalid_argument("renderer: need 0 < near_m < far_m");
     makeCurrent();
-    Target& t = target(k.width_px, k.height_px);
+    Target& t = target(k.width, k.height);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     glViewport(0, 0, t.width, t.height);
     glEnable(GL_DEPTH_TEST);
@@ -314,10 +314,10 @@ struct Renderer::Impl {
     // mapping v = 0 to NDC y = -1 yields top-first images without a flip.
     const double W = t.width, H = t.height, n = view.near_m, f = view.far_m;
     Eigen::Matrix4f P = Eigen::Matrix4f::Zero();
-    P(0, 0) = float(2 * k.fx_px / W);
-    P(0, 2) = float(2 * (k.cx_px + 0.5) / W - 1);
-    P(1, 1) = float(2 * k.fy_px / H);
-    P(1, 2) = float(2 * (k.cy_px + 0.5) / H - 1);
+    P(0, 0) = float(2 * k.fx / W);
+    P(0, 2) = float(2 * (k.cx + 0.5) / W - 1);
+    P(1, 1) = float(2 * k.fy / H);
+    P(1, 2) = float(2 * (k.cy + 0.5) / H - 1);
     P(2, 2) = float((f + n) / (f - n));
     P(2, 3) = float(-2 * f * n / (f - n));
     P(3, 2) = 1;

@@ -269,6 +269,7 @@ robot::Observation SimRobot::observe() {
   o.intrinsics = wristIntrinsics();
   o.gripper_width_m = impl_->world.gripperWidth();
   o.stamp_s = impl_->world.time();
+  o.arm_at_rest = impl_->report.state != robot::MotionState::kMoving;
   if (impl_->options.render) {
     RenderedImages images = impl_->renderWrist();
     o.rgb = images.rgb;

@@ -13,7 +13,7 @@ TEST(Grasp, FailsWhenTheFingersCloseOnNothing) {
   EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), bt::NodeStatus::FAILURE);
   const auto reason = tree.rootBlackboard()->get<std::string>("reason");
   EXPECT_EQ(reason.rfind("closed on nothing (width ", 0), 0u) << reason;
-  EXPECT_LT(rig.world->gripperWidth(), rig.context->held_min_m);
+  EXPECT_LT(rig.world->gripperWidth(), rig.context->held.min_m);
   // The settle wait: at least 0.25 s of control periods passed.
   EXPECT_GE(rig.world->time(), 0.25 - 1e-9);
   const auto failures = rig.eventsOf("failure");

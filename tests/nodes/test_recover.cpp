@@ -18,7 +18,6 @@
 #include "recording_to_demo.hpp"
 #include "servotree/bt/factory.hpp"
 #include "servotree/nodes/recover.hpp"
-#include "servotree/nodes/robot_servo.hpp"
 #include "servotree/nodes/tracker_driver.hpp"
 #include "servotree/robot/pose.hpp"
 #include "servotree/servo/ranking.hpp"
@@ -120,7 +119,7 @@ struct Rig {
     params.filter.part = "grasp";
     params.filter.names = {demo};
     params.keep_diagnostics = false;
-    return servo::rankDemonstrations(toServoObservation(robot->observe()), context->pool, *context->flow, params)
+    return servo::rankDemonstrations(robot->observe(), context->pool, *context->flow, params)
         .candidates.front()
         .score;
   }
@@ -282,7 +281,7 @@ TEST(Recover, DISABLED_MeasureScoresWhereRecoverRanks) {
       const Eigen::Isometry3d T_obs = o.T_base_tcp;
       home[b].values.push_back(rig.scoreNow(demo));
       const std::vector<servo::TableCluster> clusters =
-          servo::findTableClusters(toServoObservation(o).view(), T_obs * o.T_tcp_cam);
+          servo::findTableClusters(servo::rgbdView(o), T_obs * o.T_tcp_cam);
       const auto clusterOf = [&](const std::string& block) -> const servo::TableCluster* {
         const Eigen::Vector2d p = rig.world->blockPose(rig.block(block)).translation().head<2>();
         for (const servo::TableCluster& c : clusters)

@@ -50,7 +50,7 @@ TEST_F(ServoSequence, PlanServoesStartAndPreGraspAndReplaysTheRest) {
       {Kind::Servo, 0}, {Kind::Replay, 3}, {Kind::Replay, 4}, {Kind::Servo, 4},
       {Kind::Replay, 4}, {Kind::Gripper, 4}, {Kind::Replay, 5}};
   EXPECT_EQ(got, expected);
-  EXPECT_EQ(plan[5].command, GripperCommand::Close);
+  EXPECT_EQ(plan[5].command, GripperCommand::kClose);
   EXPECT_DOUBLE_EQ(plan[3].threshold, ThresholdParams{}.tight);
   EXPECT_GT(plan[0].threshold, ThresholdParams{}.tight);
 }
@@ -70,7 +70,7 @@ TEST_F(ServoSequence, ReplaysThePartRelativeToWhereTheBlockNowIs) {
   SequenceTracker tracker(demo_, "grasp", *flow_, params);
   const Run r = run(tracker);
   ASSERT_EQ(r.last.kind, TrackerActionKind::Done) << r.last.reason;
-  EXPECT_EQ(r.gripper, (std::vector<GripperCommand>{GripperCommand::Close}));
+  EXPECT_EQ(r.gripper, (std::vector<GripperCommand>{GripperCommand::kClose}));
   const Eigen::Isometry3d expected = M * demo_.frames[5].T_base_tcp;
   EXPECT_LT(translationError_m(world_.T_base_tcp, expected), 2e-3);
   EXPECT_LT(rotationError_rad(world_.T_base_tcp, expected), 1.0 * kDeg);
@@ -109,7 +109,7 @@ TEST_F(ServoSequence, FlaggedServoTargetsReplaceTheRuleAndAPartWithoutAStartServ
 TEST_F(ServoSequence, ServoingAFrameWhoseMaskShowsTheHeldObjectIsRefused) {
   // A format 1 demo masks the block in the fingers; the frame before the release cannot be a target.
   Demonstration demo = demo_;
-  demo.frames[8].gripper_command = GripperCommand::Open;  // a release after frame 7
+  demo.frames[8].gripper_command = GripperCommand::kOpen;  // a release after frame 7
   try {
     SequenceTracker tracker(demo, "lift", *flow_);
     FAIL() << "expected std::invalid_argument";

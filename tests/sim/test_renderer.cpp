@@ -20,7 +20,7 @@ CameraView lookingAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, 
 
 Eigen::Vector3d backProject(const CameraView& v, int u, int r, double depth) {
   const auto& k = v.intrinsics;
-  const Eigen::Vector3d p_cam((u - k.cx_px) / k.fx_px * depth, (r - k.cy_px) / k.fy_px * depth, depth);
+  const Eigen::Vector3d p_cam((u - k.cx) / k.fx * depth, (r - k.cy) / k.fy * depth, depth);
   return v.T_base_cam * p_cam;
 }
 
@@ -34,8 +34,8 @@ TEST(Renderer, TableDepthMatchesTheTrueDistanceWithinAMillimetre) {
                               lookingAt({0.95, -0.35, 0.30}, {0.80, -0.50, 0.0}, 320, 240)};
   for (const CameraView& v : views) {
     const RenderedImages img = renderer.render(world, v);
-    ASSERT_EQ(img.depth_m.rows, v.intrinsics.height_px);
-    ASSERT_EQ(img.depth_m.cols, v.intrinsics.width_px);
+    ASSERT_EQ(img.depth_m.rows, v.intrinsics.height);
+    ASSERT_EQ(img.depth_m.cols, v.intrinsics.width);
     int table_pixels = 0;
     double worst = 0;
     for (int r = 0; r < img.depth_m.rows; ++r)
@@ -43,8 +43,8 @@ TEST(Renderer, TableDepthMatchesTheTrueDistanceWithinAMillimetre) {
         if (img.mask.at<std::uint16_t>(r, c) != kTableId) continue;
         ++table_pixels;
         // True depth: intersect the pixel's ray with the table plane z = 0.
-        const Eigen::Vector3d d = v.T_base_cam.linear() * Eigen::Vector3d((c - v.intrinsics.cx_px) / v.intrinsics.fx_px,
-                                                                          (r - v.intrinsics.cy_px) / v.intrinsics.fy_px, 1.0);
+        const Eigen::Vector3d d = v.T_base_cam.linear() * Eigen::Vector3d((c - v.intrinsics.cx) / v.intrinsics.fx,
+                                                                          (r - v.intrinsics.cy) / v.intrinsics.fy, 1.0);
         const double truth = -v.T_base_cam.translation().z() / d.z();
         worst = std::max(worst, std::abs(img.depth_m.at<float>(r, c) - truth));
       }

@@ -52,7 +52,7 @@ nlohmann::json readJson(const fs::path& file) {
 // TCP height (base frame) of the frame the gripper first closes in: where the block was grasped.
 double graspHeightM(const servotree::servo::Demonstration& demo) {
   for (const auto& f : demo.frames)
-    if (f.gripper_command == servotree::servo::GripperCommand::Close) return f.T_base_tcp.translation().z();
+    if (f.gripper_command == servotree::servo::GripperCommand::kClose) return f.T_base_tcp.translation().z();
   ADD_FAILURE() << demo.name << " never closes the gripper";
   return NAN;
 }

@@ -1,9 +1,9 @@
-#include "servotree/servo/camera.hpp"
+#include "servotree/types/camera_intrinsics.hpp"
 
 #include <cmath>
 #include <sstream>
 
-namespace servotree::servo {
+namespace servotree::types {
 
 std::string CameraIntrinsics::problem() const {
   std::ostringstream out;
@@ -21,4 +21,4 @@ bool operator==(const CameraIntrinsics& a, const CameraIntrinsics& b) {
          a.height == b.height;
 }
 
-}  // namespace servotree::servo
+}  // namespace servotree::types

@@ -22,7 +22,7 @@ inline Demonstration makeGraspDemo(const ServoWorld& world) {
     const RenderedView v = world.renderAt(poses[i]);
     DemoFrame f;
     f.T_base_tcp = poses[i];
-    f.gripper_command = i < 5 ? GripperCommand::Open : GripperCommand::Close;
+    f.gripper_command = i < 5 ? GripperCommand::kOpen : GripperCommand::kClose;
     f.gripper_width_m = i < 5 ? 0.08 : 0.04;
     f.part = i <= 5 ? "grasp" : "lift";
     f.rgb = v.view.rgb;

@@ -27,7 +27,7 @@ inline Demonstration makeSmallDemo(std::uint32_t seed, int frames = 3, int width
     DemoFrame f;
     f.T_base_tcp = Eigen::Translation3d(0.4 + 0.01 * i, 0.1, 0.3 - 0.02 * i) *
                    Eigen::AngleAxisd(3.14159 - 0.1 * i, Eigen::Vector3d::UnitZ());
-    f.gripper_command = i + 1 == frames ? GripperCommand::Close : GripperCommand::Open;
+    f.gripper_command = i + 1 == frames ? GripperCommand::kClose : GripperCommand::kOpen;
     f.gripper_width_m = i + 1 == frames ? 0.021 : 0.08;
     f.keyframe = i == 0 || i + 1 == frames;
     f.part = i < 2 ? "grasp" : "insert";

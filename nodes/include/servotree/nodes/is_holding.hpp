@@ -9,8 +9,8 @@
 namespace servotree::nodes {
 
 /// SUCCESS when TaskContext::holding(observed width): the fingers are closed on something
-/// (an open gripper reads its full opening, above held_max_m; fingers closed on nothing read
-/// below held_min_m). Reports a "check" step when its answer changes, so a reactive tree that
+/// (an open gripper reads its full opening, above held.max_m; fingers closed on nothing read
+/// below held.min_m). Reports a "check" step when its answer changes, so a reactive tree that
 /// asks every tick does not flood the trace.
 class IsHolding : public TaskNode<bt::ConditionNode> {
  public:

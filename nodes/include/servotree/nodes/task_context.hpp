@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "servotree/nodes/held_width.hpp"
 #include "servotree/robot/robot.hpp"
 #include "servotree/servo/demo_set.hpp"
 #include "servotree/servo/flow.hpp"
@@ -39,9 +40,8 @@ struct TaskContext {
   std::uint64_t seed = 0;
   /// Selections made so far this episode (the random distance's draw index).
   std::uint64_t selections = 0;
-  /// A closed gripper whose measured width lies in (held_min_m, held_max_m) holds something.
-  double held_min_m = 0.004;
-  double held_max_m = 0.075;
+  /// The widths at which the closed fingers hold something.
+  HeldWidth held;
   /// Control ticks a node may spend on one job before it fails with a timeout.
   int max_ticks_per_node = 1500;
   /// Where nodes report their steps; may be empty.
@@ -50,7 +50,7 @@ struct TaskContext {
   /// The robot, or a clear error when none was given.
   robot::Robot& arm() const;
   /// True when the measured width says the fingers hold something.
-  bool holding(double gripper_width_m) const { return gripper_width_m > held_min_m && gripper_width_m < held_max_m; }
+  bool holding(double gripper_width_m) const { return held.holds(gripper_width_m); }
   void emit(const StepEvent& event) const {
     if (report) report(event);
   }

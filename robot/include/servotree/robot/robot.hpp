@@ -8,6 +8,7 @@
 
 #include "servotree/robot/observation.hpp"
 #include "servotree/robot/workspace.hpp"
+#include "servotree/types/gripper.hpp"
 
 namespace servotree::robot {
 
@@ -23,7 +24,7 @@ struct TcpTarget {
   static TcpTarget fullPose(const Eigen::Isometry3d& T_base_tcp);
 };
 
-enum class GripperCommand { kOpen, kClose };
+using types::GripperCommand;
 
 /// Where the last commanded motion stands.
 enum class MotionState {
@@ -54,7 +55,8 @@ class Robot {
  public:
   virtual ~Robot() = default;
 
-  /// Current camera images and robot state.
+  /// Current camera images and robot state; `arm_at_rest` is false while the last commanded
+  /// motion is being executed (the last advance() reported kMoving).
   virtual Observation observe() = 0;
 
   /// Starts moving the TCP to `target`, replacing any motion in progress. Refused (and nothing

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "servotree/servo/camera.hpp"
+#include "servotree/types/gripper.hpp"
 
 namespace servotree::servo {
 
@@ -31,8 +32,9 @@ class DemoFormatError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class GripperCommand { Open, Close };
-const char* toString(GripperCommand command);  // "open" / "close"
+// The gripper command a frame records: the robot's own type (types/), "open" / "close" on disk.
+using types::GripperCommand;
+using types::toString;
 
 // What a frame's foreground mask shows: the object to pick (grasping), or the place it goes
 // (the box lid around the target hole while inserting: FlowControl's "servo anchor"). A mask
@@ -42,7 +44,7 @@ const char* toString(MaskAnchor anchor);  // "object" / "place"
 
 struct DemoFrame {
   Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();  // TCP pose in the robot base
-  GripperCommand gripper_command = GripperCommand::Open;         // command given at this frame
+  GripperCommand gripper_command = GripperCommand::kOpen;         // command given at this frame
   double gripper_width_m = 0.0;                                  // measured finger opening
   bool keyframe = false;      // servo target (see keyframes.hpp); false if never extracted
   std::string part;           // sub-skill this frame belongs to: "grasp", "insert", ...

@@ -48,7 +48,7 @@ struct PlanItem {
     Gripper,  // give `command` and wait for the fingers to settle
   } kind;
   std::size_t frame = 0;                          // demo frame of the item
-  GripperCommand command = GripperCommand::Open;  // Gripper: the command to give
+  GripperCommand command = GripperCommand::kOpen;  // Gripper: the command to give
   double threshold = 0.0;                         // Servo: loss threshold
 };
 const char* toString(PlanItem::Kind kind);
@@ -65,7 +65,7 @@ const char* toString(TrackerActionKind kind);
 struct TrackerAction {
   TrackerActionKind kind = TrackerActionKind::Wait;
   Eigen::Isometry3d T_base_tcp_goal = Eigen::Isometry3d::Identity();
-  GripperCommand gripper = GripperCommand::Open;
+  GripperCommand gripper = GripperCommand::kOpen;
   std::size_t item = 0;            // index into plan()
   std::size_t frame = 0;           // demo frame of that item
   std::string reason;              // for Wait and Failed
