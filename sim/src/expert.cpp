@@ -59,6 +59,10 @@ Expert::Expert(SimRobot& robot, const std::string& block, const ExpertOptions& o
   hole_ = scene.holeIndex(scene.blocks[block_].hole);
 }
 
+bool Expert::tight() const {
+  return robot_.world().scene().box.holes[hole_].clearance_m < options_.tight_clearance_m;
+}
+
 bool Expert::finished() const { return phase_ == ExpertPhase::kDone || phase_ == ExpertPhase::kFailed; }
 ExpertPhase Expert::phase() const { return phase_; }
 bool Expert::gripperClosedCommand() const { return gripper_closed_; }
@@ -184,12 +188,16 @@ void Expert::enter(ExpertPhase next) {
       const Eigen::Vector3d offset = Eigen::AngleAxisd(dyaw, Eigen::Vector3d::UnitZ()) *
                                      (T_block.translation() - T_tcp.translation());
       const double bottom_to_tcp = T_tcp.translation().z() - (T_block.translation().z() - b.height_m / 2);
-      insert_target_ = Eigen::Vector3d(hole.translation().x() - offset.x(), hole.translation().y() - offset.y(),
+      const Eigen::Vector3d above_hole(hole.translation().x() - offset.x(), hole.translation().y() - offset.y(),
                                        robot_.world().lidTopZ() + options_.release_clearance_m + bottom_to_tcp);
-      moveTo(insert_target_ + Eigen::Vector3d(0, 0, options_.lift_clearance_m), insert_yaw_, options_.travel_speed_mps);
+      insert_target_ = above_hole;
+      if (tight()) insert_target_.z() -= options_.release_clearance_m + options_.insert_depth_m;
+      moveTo(above_hole + Eigen::Vector3d(0, 0, options_.lift_clearance_m), insert_yaw_, options_.travel_speed_mps);
       break;
     }
-    case ExpertPhase::kInsert: moveTo(insert_target_, insert_yaw_, options_.fine_speed_mps); break;
+    case ExpertPhase::kInsert:
+      moveTo(insert_target_, insert_yaw_, tight() ? options_.insert_speed_mps : options_.fine_speed_mps);
+      break;
     case ExpertPhase::kRelease:
       robot_.commandGripper(robot::GripperCommand::kOpen);
       gripper_closed_ = false;

@@ -21,6 +21,12 @@ struct ExpertOptions {
   double pregrasp_clearance_m = 0.05;
   double lift_clearance_m = 0.03;    ///< block bottom above the lid while carrying
   double release_clearance_m = 0.004;  ///< block bottom above the lid when released
+  /// A hole with less clearance than this is a peg-in-hole: the block is lowered into it
+  /// (slowly, its bottom insert_depth_m below the lid top, the hole's edges guiding it where it
+  /// touches) before it is released, instead of being dropped from release_clearance_m above.
+  double tight_clearance_m = 0.002;
+  double insert_depth_m = 0.008;
+  double insert_speed_mps = 0.02;
   double gripper_timeout_s = 1.5;
   double timeout_s = 40.0;           ///< one block, simulated seconds from the Expert's first step()
 };
@@ -51,6 +57,7 @@ class Expert {
   EpisodeResult run();
 
  private:
+  bool tight() const;  ///< the block's hole is a peg-in-hole (tight_clearance_m)
   void enter(ExpertPhase phase);
   void moveTo(const Eigen::Vector3d& p_m, double yaw_rad, double speed_mps);
   void fail(const std::string& why);
