@@ -9,11 +9,9 @@
 namespace servotree::sim {
 namespace {
 
-// Minimum-jerk time scaling: smooth start and stop, peak speed 1.875x the mean and peak
-// acceleration 5.77x the mean speed over the duration.
+// Minimum-jerk time scaling: smooth start and stop, peak speed 1.875x the mean.
 double minJerk(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
 constexpr double kMinJerkPeakSpeed = 1.875;
-constexpr double kMinJerkPeakAcceleration = 5.7735;
 
 // The set-points stay this far inside Franka's limits, so the motors' tracking does not
 // carry the measured joint motion over them.
@@ -213,25 +211,19 @@ struct SimRobot::Impl {
     const double angle = robot::rotationDistance(path_start, path_goal);
     path_duration = kMinJerkPeakSpeed * std::max(distance / target.max_speed_mps, angle / target.max_yaw_rate_radps);
     path_duration = std::max(path_duration, period);
-    // Timed so that, as far as the joints' start and end tell, no joint exceeds its velocity or
-    // acceleration limit (a minimum-jerk profile peaks at 1.875x and 5.77x the mean); a longer
-    // duration than asked is reported. advance() still checks every period on the real path.
+    // Timed so that, as far as the joints' start and end tell, no joint exceeds its velocity
+    // limit (a minimum-jerk profile peaks at 1.875x the mean); a longer duration than asked is
+    // reported. advance() checks every period on the real path, speeding-up included.
     slowed.clear();
     const JointVector dq = (*ik.q - q_cmd).cwiseAbs();
     const double asked = path_duration;
     for (int i = 0; i < 7; ++i) {
-      const double by_speed = kMinJerkPeakSpeed * dq[i] / (kLimitShare * PandaModel::kQdMax_radps[i]);
-      const double by_acceleration =
-          std::sqrt(kMinJerkPeakAcceleration * dq[i] / (kLimitShare * PandaModel::kQddMax_radps2[i]));
-      if (std::max(by_speed, by_acceleration) <= path_duration) continue;
-      path_duration = std::max(by_speed, by_acceleration);
-      slowed = by_speed >= by_acceleration
-                   ? "slowed to the joint velocity limits: " +
-                         limitText(i, kMinJerkPeakSpeed * dq[i] / asked, PandaModel::kQdMax_radps[i], "rad/s")
-                   : "slowed to the joint acceleration limits: " +
-                         limitText(i, kMinJerkPeakAcceleration * dq[i] / (asked * asked),
-                                   PandaModel::kQddMax_radps2[i], "rad/s^2");
-      slowed += " at the asked speed";
+      const double needed = kMinJerkPeakSpeed * dq[i] / (kLimitShare * PandaModel::kQdMax_radps[i]);
+      if (needed <= path_duration) continue;
+      path_duration = needed;
+      slowed = "slowed to the joint velocity limits: " +
+               limitText(i, kMinJerkPeakSpeed * dq[i] / asked, PandaModel::kQdMax_radps[i], "rad/s") +
+               " at the asked speed";
     }
     path_time = 0;
     settle_time = 0;
