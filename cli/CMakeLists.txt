@@ -1,7 +1,7 @@
 # The `servotree` command. Each subcommand is one cmd_*.cpp file; the ones that need the
 # servo library or the simulation live in servo/ and sim/ subfolders, built when those parts are.
 file(GLOB core_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(servotree main.cpp command.cpp args.cpp tree_loading.cpp sim_host.cpp ${core_commands})
+add_executable(servotree main.cpp command.cpp args.cpp tree_loading.cpp sim_host.cpp stop_signal.cpp ${core_commands})
 target_link_libraries(servotree PRIVATE servotree::engine servotree::nodes)
 foreach(part robot servo sim)
   if(TARGET servotree_${part})

@@ -9,6 +9,7 @@
 #include "servotree/bt/loggers/statistics_observer.hpp"
 #include "servotree/bt/loggers/trace_file_logger.hpp"
 #include "sim_host.hpp"
+#include "stop_signal.hpp"
 #include "tree_loading.hpp"
 
 namespace servotree::cli {
@@ -158,16 +159,24 @@ int runTree(const std::vector<std::string>& raw_args) {
     }
     if (log) console = std::make_unique<bt::ConsoleLogger>(tree, std::cerr);
     if (stats) statistics = std::make_unique<bt::StatisticsObserver>(tree);
-    if (episode) {
-      // The simulation is synchronous (each task node lets one control period pass), so the
-      // tree ticks as fast as the CPU allows; the episode watches every tick.
-      long ticks = 0;
-      do {
-        status = tree.tickOnce();
-        episode->afterTick();
-      } while (status == bt::NodeStatus::RUNNING && (max_ticks == 0 || ++ticks < max_ticks));
-    } else {
-      status = tree.tickWhileRunning(std::chrono::milliseconds(period_ms), max_ticks);
+    // Only from here: before, nothing moves, and a pool being recorded stops on Ctrl-C as before.
+    installStopHandlers();
+    // The simulation is synchronous (each task node lets one control period pass), so the tree
+    // ticks as fast as the CPU allows and the episode watches every tick; otherwise the tree
+    // sleeps up to the tick period between ticks (a wake-up ends the sleep).
+    long ticks = 0;
+    while (!stopSignal()) {
+      status = tree.tickOnce();
+      if (episode) episode->afterTick();
+      if (status != bt::NodeStatus::RUNNING || (max_ticks > 0 && ++ticks >= max_ticks)) break;
+      if (!episode && period_ms > 0) tree.sleep(std::chrono::milliseconds(period_ms));
+    }
+    if (stopSignal() && (status == bt::NodeStatus::RUNNING || status == bt::NodeStatus::IDLE)) {
+      tree.haltTree();
+      // An interrupted episode is no result: nothing is judged or written to --result.
+      std::cerr << "servotree run: interrupted by " << stopSignalName(stopSignal())
+                << "; the tree was halted and the arm stopped\n";
+      return kFailure;
     }
     if (status == bt::NodeStatus::RUNNING) {
       tree.haltTree();

@@ -261,10 +261,11 @@ TEST_F(CliGroot2, RunServesTheTreeAndTheStatusesOfItsTicksToAGroot2Client) {
   EXPECT_EQ(blackboard[0].substr(6), tree_uuid);  // the same run's tree
   EXPECT_NE(blackboard[1].find("cycles_done"), std::string::npos);
 
-  // Serving never stopped the tree: it is still running (ended by our SIGTERM, not by itself).
+  // Serving never stopped the tree: it is still running, until our SIGTERM halts it.
   EXPECT_FALSE(run_->exited()) << run_->err();
   const int wait_status = run_->stop();
-  EXPECT_TRUE(WIFSIGNALED(wait_status) && WTERMSIG(wait_status) == SIGTERM) << "wait status " << wait_status;
+  EXPECT_TRUE(WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 1) << "wait status " << wait_status;
+  EXPECT_NE(run_->err().find("interrupted by SIGTERM"), std::string::npos) << run_->err();
 }
 
 TEST(CliGroot2Errors, PortInUseExitsWithTwoNamingThePort) {

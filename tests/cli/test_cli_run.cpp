@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include "cli_runner.hpp"
 
@@ -83,4 +85,22 @@ TEST(CliRun, TreeOptionChoosesAmongSeveral) {
   const auto none = runServotree("run '" + path.string() + "'");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find(path.string() + ":1: the document defines several trees (A, B)"), std::string::npos) << none.err;
+}
+
+// Ctrl-C while a tree runs halts the tree (the task nodes stop the arm) and exits 1 saying so,
+// rather than the process dying mid-tick. `timeout` sends SIGINT after two seconds (the command
+// takes its handlers only once the tree ticks; before, the signal ends it as usual).
+TEST(CliRun, InterruptHaltsTheTreeAndExitsOne) {
+  const auto tree = writeTree("forever.xml", R"(<Repeat num_cycles="-1"><Sleep msec="20"/></Repeat>)");
+  const std::string err_file = tree + ".err";
+  const std::string command = std::string("timeout --preserve-status -s INT 2 '") + SERVOTREE_EXE + "' run '" + tree +
+                              "' 2>'" + err_file + "'";
+  const int status = std::system(command.c_str());
+  std::ifstream err_in(err_file);
+  const std::string err((std::istreambuf_iterator<char>(err_in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  EXPECT_NE(err.find("interrupted by SIGINT; the tree was halted"), std::string::npos) << err;
+  std::filesystem::remove(tree);
+  std::filesystem::remove(err_file);
 }
