@@ -3,7 +3,7 @@
 namespace servotree::checks {
 
 LiveScene makeLiveScene(const sim::SceneSpec& scene, std::uint64_t demo_seed, int block,
-                               const LiveSceneSpec& spec, std::uint64_t seed, int trial) {
+                        const LiveSceneSpec& spec, std::uint64_t seed, int trial) {
   LiveScene live;
   live.seed = static_cast<std::uint64_t>(static_cast<std::int64_t>(demo_seed) + spec.seed_offset);
   live.world = std::make_unique<sim::World>(scene, live.seed);

@@ -3,9 +3,9 @@
 namespace servotree::checks {
 
 PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo,
-                                           const std::vector<std::string>& parts, const std::string& object,
-                                           servo::OpticalFlow& flow, const PartReplayParams& params,
-                                           const LiveSceneSpec& live_spec, std::uint64_t seed, int trial) {
+                                    const std::vector<std::string>& parts, const std::string& object,
+                                    servo::OpticalFlow& flow, const PartReplayParams& params,
+                                    const LiveSceneSpec& live_spec, std::uint64_t seed, int trial) {
   PartReplayResult r;
   const int block = scene.blockIndex(object);
   LiveScene live = makeLiveScene(scene, demo.scene_seed, block, live_spec, seed, trial);

@@ -3,7 +3,7 @@
 namespace servotree::checks {
 
 std::vector<std::size_t> servoedKeyframes(const servo::Demonstration& demo, servo::OpticalFlow& flow,
-                                                 const std::string& part) {
+                                          const std::string& part) {
   const servo::SequenceTracker tracker(demo, part, flow);
   std::vector<std::size_t> frames;
   for (const servo::PlanItem& item : tracker.plan())
@@ -12,7 +12,7 @@ std::vector<std::size_t> servoedKeyframes(const servo::Demonstration& demo, serv
 }
 
 std::size_t firstServoedKeyframe(const servo::Demonstration& demo, servo::OpticalFlow& flow,
-                                        const std::string& part) {
+                                 const std::string& part) {
   const std::vector<std::size_t> frames = servoedKeyframes(demo, flow, part);
   if (frames.empty()) throw std::invalid_argument("demo '" + demo.name + "' part '" + part + "' has no servoed keyframe");
   return frames.front();
@@ -29,9 +29,9 @@ robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, i
 }
 
 TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo, std::size_t frame,
-                                 const std::string& object, const TrialOffset& offset, servo::OpticalFlow& flow,
-                                 const TrialParams& params, const LiveSceneSpec& live_spec,
-                                 std::uint64_t seed, int trial) {
+                          const std::string& object, const TrialOffset& offset, servo::OpticalFlow& flow,
+                          const TrialParams& params, const LiveSceneSpec& live_spec,
+                          std::uint64_t seed, int trial) {
   TrialResult r;
   const int block = scene.blockIndex(object);
   LiveScene live = makeLiveScene(scene, demo.scene_seed, block, live_spec, seed, trial);
