@@ -87,15 +87,17 @@ DemoLiveFlow flowFromLocation(const DemoKeyframe& demo, const cv::Mat& demo_gray
   return out;
 }
 
+// `plain_lost`: the plain flow is already known to be lost, so any good match is worth a try
+// (the followed colours then decide between the two flows). Otherwise only a clearly better
+// place counts: where the object still roughly lies where the demo saw it (an occluding finger,
+// a small turn), the flow does better on its own.
 std::optional<ObjectLocation> usableLocation(const DemoKeyframe& demo, const cv::Mat& live_rgb,
-                                             const MatchParams& params) {
+                                             const MatchParams& params, bool plain_lost) {
   if (demo.view.rgb.empty()) return std::nullopt;
   std::optional<ObjectLocation> found = locateObject(demo.view.rgb, demo.mask, live_rgb, params.locator);
-  // Only a clearly better place counts: where the object still roughly lies where the demo
-  // saw it (an occluding finger, a small turn), the flow does better on its own.
-  if (!found || found->rms_colour_error >= params.locate_max_rms_error ||
-      found->rms_colour_error >= 0.5 * found->rms_at_demo_position)
-    return std::nullopt;
+  if (!found || found->rms_colour_error >= params.locate_max_rms_error) return std::nullopt;
+  if (plain_lost) return found;
+  if (found->rms_colour_error >= 0.5 * found->rms_at_demo_position) return std::nullopt;
   const bool moved = std::hypot(found->offset_px.x, found->offset_px.y) > params.locate_min_shift_px ||
                      std::abs(found->turn_rad) * 180.0 / M_PI > params.locate_min_turn_deg;
   return moved ? found : std::nullopt;
@@ -125,7 +127,7 @@ double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, co
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params) {
   if (params.locate_object)
-    if (const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params))
+    if (const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params, false))
       return flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
   DemoLiveFlow plain = flowTo(demo, demo_gray, live_gray, flow, params);
   if (!params.locate_when_lost || params.locate_object) return plain;
@@ -133,7 +135,7 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   // where the demo saw the block: consistent flow, wrong colours).
   const double plain_error = followedColourError(demo, live_rgb, plain.flow, plain.valid);
   if (!plain.consistency_dropped && plain_error <= params.lost_colour_error) return plain;
-  const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params);
+  const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params, true);
   if (!where) return plain;
   DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
   const double located_error = followedColourError(demo, live_rgb, located.flow, located.valid);
