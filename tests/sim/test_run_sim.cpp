@@ -88,6 +88,11 @@ TEST(RunSim, BadInputIsExitStatusTwoWithTheReason) {
   EXPECT_EQ(bad_fault.status, 2) << bad_fault.output;
   EXPECT_NE(bad_fault.output.find("p must be in [0, 1]"), std::string::npos) << bad_fault.output;
 
+  const CliRun bad_noise = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --demos '" +
+                               poolOfScene(3).string() + "' --depth-noise gaussian");
+  EXPECT_EQ(bad_noise.status, 2) << bad_noise.output;
+  EXPECT_NE(bad_noise.output.find("unknown depth noise 'gaussian'"), std::string::npos) << bad_noise.output;
+
   const CliRun no_sim = cli("run '" + tree("shape_sorting.xml") + "' --seed 3");
   EXPECT_EQ(no_sim.status, 2) << no_sim.output;
 
