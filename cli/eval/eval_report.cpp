@@ -16,8 +16,30 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The step verdicts, in the order the failure plot stacks them.
+// The step verdicts, in the order the summary lists them.
 const std::vector<std::string> kVerdicts = {"inserted", "wrong_hole", "dropped", "not_grasped", "out_of_time"};
+// The failure causes (docs/eval.md, "Failure causes"), in the order the failure plot stacks them.
+const std::vector<std::string> kCauses = {"wrong_block",   "servo_failed",     "converged_off", "no_selection",
+                                          "grasp_slipped", "forced_drop",      "insertion_missed", "out_of_time"};
+
+// Why a step failed, from its row alone: what the simulator saw and which node gave up.
+std::string causeOf(const nlohmann::json& r) {
+  const std::string verdict = r["verdict"], in_hand = r["in_hand"], selected = r["selected_block"];
+  const std::string type = r.value("failed_type", ""), reason = r["reason"];
+  if (verdict == "inserted") return "";
+  if (verdict == "out_of_time") return "out_of_time";
+  if (!in_hand.empty() && !selected.empty() && in_hand != selected) return "wrong_block";
+  if (verdict == "wrong_hole") return "insertion_missed";
+  if (verdict == "dropped") {
+    if (reason.find("dropped while carrying") != std::string::npos)
+      return r["faults_fired"].get<int>() > 0 ? "forced_drop" : "grasp_slipped";
+    return "insertion_missed";  // carried to the box and released, but not in it
+  }
+  // Never grasped: nothing selected, the fingers closed on nothing, or the servo gave up.
+  if (type == "SelectDemo" || selected.empty()) return "no_selection";
+  if (type == "Grasp") return "converged_off";
+  return "servo_failed";
+}
 
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -51,7 +73,7 @@ std::string scoresText(const nlohmann::json& candidates) {
 void writeCsv(const fs::path& file, const std::vector<nlohmann::json>& rows) {
   static const std::vector<std::string> columns = {
       "seed", "variant", "step", "in_hand", "selected_demo", "selected_block", "distance", "scores", "servo_steps",
-      "ticks", "failed_node", "reason", "verdict", "episode_inserted", "blocks", "tree_status", "faults_fired", "wall_s"};
+      "ticks", "failed_node", "reason", "verdict", "cause", "episode_inserted", "blocks", "tree_status", "faults_fired", "wall_s"};
   std::ostringstream out;
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
   out << "\n";
@@ -91,6 +113,13 @@ std::string markdown(const EvalConfig& config, const nlohmann::json& summary) {
        << percent(f["wilson95_high"]) << " | " << a["successes"] << "/" << a["episodes"] << " (" << percent(a["rate"])
        << ") | " << percent(a["wilson95_low"]) << " - " << percent(a["wilson95_high"]) << " |\n";
   }
+  md << "\nBlocks inserted at the end of the episodes, out of all blocks (the paper's \"all objects\" rate):\n\n"
+     << "| variant | blocks inserted | 95 % interval |\n|---|---|---|\n";
+  for (const nlohmann::json& v : summary["variants"]) {
+    const nlohmann::json& b = v["blocks_inserted"];
+    md << "| " << v["name"].get<std::string>() << " | " << b["successes"] << "/" << b["blocks"] << " ("
+       << percent(b["rate"]) << ") | " << percent(b["wilson95_low"]) << " - " << percent(b["wilson95_high"]) << " |\n";
+  }
   md << "\nStep verdicts (every step of every episode):\n\n| variant | steps |";
   for (const std::string& v : kVerdicts) md << " " << v << " |";
   md << "\n|---|---|";
@@ -99,6 +128,16 @@ std::string markdown(const EvalConfig& config, const nlohmann::json& summary) {
   for (const nlohmann::json& v : summary["variants"]) {
     md << "| " << v["name"].get<std::string>() << " | " << v["steps"] << " |";
     for (const std::string& verdict : kVerdicts) md << " " << v["verdicts"][verdict] << " |";
+    md << "\n";
+  }
+  md << "\nFailure causes of the failed steps (docs/eval.md, \"Failure causes\"):\n\n| variant |";
+  for (const std::string& c : kCauses) md << " " << c << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < kCauses.size(); ++i) md << "---|";
+  md << "\n";
+  for (const nlohmann::json& v : summary["variants"]) {
+    md << "| " << v["name"].get<std::string>() << " |";
+    for (const std::string& c : kCauses) md << " " << v["causes"][c] << " |";
     md << "\n";
   }
   md << "\nMean servo steps per step index:\n\n| variant |";
@@ -131,7 +170,7 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
   success << "# variant first first_low first_high all all_low all_high (percent)\n";
   // Header lines without '#': they name the columns for gnuplot's columnhead().
   failures << "variant";
-  for (const std::string& v : kVerdicts) failures << " " << v;
+  for (const std::string& c : kCauses) failures << " " << c;
   failures << "\n";
   servo << "step";
   for (const nlohmann::json& v : summary["variants"]) servo << " " << v["name"].get<std::string>();
@@ -145,7 +184,7 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
               << 100.0 * (*r)["wilson95_high"].get<double>();
     success << "\n";
     failures << v["name"].get<std::string>();
-    for (const std::string& verdict : kVerdicts) failures << " " << v["verdicts"][verdict];
+    for (const std::string& cause : kCauses) failures << " " << v["causes"][cause];
     failures << "\n";
     longest = std::max(longest, v["servo_steps_by_step"].size());
   }
@@ -167,9 +206,9 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
      << "set ylabel 'success (%)'\nset yrange [0:105]\nset style data histogram\n"
      << "set style histogram errorbars gap 2 lw 1.5\nset style fill solid 0.7 border -1\nset boxwidth 0.9\n"
      << "plot 'plots/success.dat' using 2:3:4:xtic(1) title 'first block', '' using 5:6:7 title 'all blocks'\n"
-     << "set output 'failures.png'\nset title 'Step verdicts per variant'\nset ylabel 'steps'\n"
+     << "set output 'failures.png'\nset title 'Failure causes per variant'\nset ylabel 'failed steps'\n"
      << "set yrange [0:*]\nset style histogram rowstacked\nset boxwidth 0.6\n"
-     << "plot for [c=2:" << kVerdicts.size() + 1 << "] 'plots/failures.dat' using c:xtic(1) title columnhead(c)\n"
+     << "plot for [c=2:" << kCauses.size() + 1 << "] 'plots/failures.dat' using c:xtic(1) title columnhead(c)\n"
      << "set output 'servo_steps.png'\nset title 'Mean servo steps per step index'\nset style data linespoints\n"
      << "set xlabel 'step'\nset ylabel 'servo steps'\nset xtics 1\nset yrange [0:*]\n"
      << "plot for [c=2:" << variants + 1 << "] 'plots/servo_steps.dat' using 1:c title columnhead(c) lw 2 pt 7\n";
@@ -251,6 +290,7 @@ std::vector<nlohmann::json> rowsOf(const EvalConfig& config, const std::vector<n
       row["blocks"] = result.contains("blocks") ? result["blocks"].size() : 0;
       row["tree_status"] = result.value("tree_status", "");
       row["faults_fired"] = result.value("faults_fired", 0);
+      row["cause"] = causeOf(row);
       rows.push_back(row);
     }
   }
@@ -265,18 +305,22 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
   for (const nlohmann::json& e : episodes) wall_total += e.value("wall_s", 0.0);
   for (const Variant& variant : config.variants) {
     std::map<std::uint64_t, bool> all_inserted;  // per episode (seed)
+    std::map<std::uint64_t, std::pair<long, long>> blocks;  // per episode: inserted, in the scene
     long first = 0, steps = 0;
-    std::map<std::string, long> verdicts;
+    std::map<std::string, long> verdicts, causes;
     for (const std::string& v : kVerdicts) verdicts[v] = 0;
+    for (const std::string& c : kCauses) causes[c] = 0;
     std::vector<std::pair<double, long>> servo;  // per step index: sum, count
     for (const nlohmann::json& r : rows) {
       if (r["variant"] != variant.name) continue;
       const std::uint64_t seed = r["seed"];
       all_inserted[seed] = r["episode_inserted"] == r["blocks"];
+      blocks[seed] = {r["episode_inserted"].get<long>(), r["blocks"].get<long>()};
       const long step = r["step"];
       first += step == 1 && r["verdict"] == "inserted";
       ++steps;
       ++verdicts[r["verdict"].get<std::string>()];
+      if (!r["cause"].get<std::string>().empty()) ++causes[r["cause"].get<std::string>()];
       if (servo.size() < std::size_t(step)) servo.resize(std::size_t(step));
       servo[std::size_t(step - 1)].first += r["servo_steps"].get<double>();
       ++servo[std::size_t(step - 1)].second;
@@ -284,6 +328,14 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
     long all = 0;
     for (const auto& [seed, ok] : all_inserted) all += ok;
     const long n = long(all_inserted.size());
+    long blocks_in = 0, blocks_all = 0;
+    for (const auto& [seed, b] : blocks) {
+      blocks_in += b.first;
+      blocks_all += b.second;
+    }
+    nlohmann::json per_block = rate(blocks_in, blocks_all);
+    per_block["blocks"] = per_block["episodes"];
+    per_block.erase("episodes");
     nlohmann::json by_step = nlohmann::json::array();
     for (const auto& [sum, count] : servo)
       by_step.push_back({{"steps", count}, {"mean", count ? sum / double(count) : 0.0}});
@@ -292,8 +344,10 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
                         {"episodes", n},
                         {"first_block", rate(first, n)},
                         {"all_blocks", rate(all, n)},
+                        {"blocks_inserted", per_block},
                         {"steps", steps},
                         {"verdicts", verdicts},
+                        {"causes", causes},
                         {"servo_steps_by_step", by_step}});
   }
   return {{"variants", variants},

@@ -111,11 +111,12 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
   std::set<std::string> episodes;
   for (const nlohmann::json& row : rows) {
     for (const char* column : {"seed", "variant", "step", "in_hand", "selected_demo", "selected_block", "candidates",
-                               "servo_steps", "failed_node", "reason", "verdict", "wall_s"})
+                               "servo_steps", "failed_node", "reason", "verdict", "cause", "wall_s"})
       EXPECT_TRUE(row.contains(column)) << column << " in " << row.dump();
     EXPECT_EQ(row["candidates"].size(), 3u) << row.dump();  // the pool of scene 3: three demos
     const std::set<std::string> verdicts = {"inserted", "wrong_hole", "dropped", "not_grasped", "out_of_time"};
     EXPECT_TRUE(verdicts.count(row["verdict"])) << row.dump();
+    EXPECT_EQ(row["cause"] == "", row["verdict"] == "inserted") << row.dump();  // a cause for every failed step
     const std::string v = row["variant"];
     if (row["step"] == 1) {
       counted[v].first += row["verdict"] == "inserted";
@@ -136,6 +137,9 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
     const auto [first, n] = counted[v["name"].get<std::string>()];
     EXPECT_EQ(v["episodes"], n);
     EXPECT_EQ(v["first_block"]["successes"], first);
+    long failed = 0;
+    for (const auto& [cause, count] : v["causes"].items()) failed += count.get<long>();
+    EXPECT_EQ(failed, v["steps"].get<long>() - v["verdicts"]["inserted"].get<long>());
     EXPECT_LE(v["first_block"]["wilson95_low"].get<double>(), v["first_block"]["rate"].get<double>());
     EXPECT_GE(v["first_block"]["wilson95_high"].get<double>(), v["first_block"]["rate"].get<double>());
   }
