@@ -31,7 +31,9 @@ if(TARGET servotree_sim)
   target_link_libraries(test_eval PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_eval PRIVATE
     SERVOTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SERVOTREE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    SERVOTREE_EXE="$<TARGET_FILE:servotree>" EVAL_TEST_POOL="${eval_pool}")
+    SERVOTREE_EXE="$<TARGET_FILE:servotree>" SERVOTREE_CLI="$<TARGET_FILE:servotree>" EVAL_TEST_POOL="${eval_pool}")
+  # runCli / runShell (tests/sim/cli_run.hpp) and the evaluation tests' own helpers.
+  target_include_directories(test_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(test_eval servotree)
   add_test(NAME test_eval.RecordPool COMMAND servotree record --seeds 3 --objects all -j 2 --out ${eval_pool})
   set_tests_properties(test_eval.RecordPool PROPERTIES FIXTURES_SETUP eval_pool)

@@ -22,26 +22,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+#include "eval/eval_test_util.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string output;
-};
+using servotree::eval_tests::readText;
+using servotree::eval_tests::rowsWithoutWallTime;
+using servotree::test::CliRun;
 
-CliRun cli(const std::string& arguments) {
-  const std::string command = "'" + std::string(SERVOTREE_EXE) + "' " + arguments + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun cli(const std::string& arguments) { return servotree::test::runCli(arguments); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(SERVOTREE_BINARY_DIR) / "test_eval_tmp" / name;
@@ -58,20 +50,7 @@ std::string evalArgs(const fs::path& out, const std::string& seeds = "3-4") {
          out.string() + "' --variant rep:distance=reprojection --variant rnd:distance=random";
 }
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
-// steps.csv without its last column (wall time, the one thing that may differ between runs).
-std::string rowsWithoutWallTime(const fs::path& dir) {
-  std::istringstream in(readText(dir / "steps.csv"));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
 
 nlohmann::json variantsOf(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");

@@ -23,39 +23,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
+#include "eval/eval_test_util.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Shell {
-  int status = -1;
-  std::string output;
-};
+using servotree::eval_tests::readText;
+using servotree::eval_tests::rowsWithoutWallTime;
+using Shell = servotree::test::CliRun;
 
-Shell shell(const std::string& command) {
-  Shell r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Shell shell(const std::string& command) { return servotree::test::runShell(command); }
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
-std::string rowsWithoutWallTime(const fs::path& dir) {
-  std::istringstream in(readText(dir / "steps.csv"));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
 
 // A daemon run in the foreground as a child of the test; stopped (SIGTERM, then waited for)
 // when the test ends.

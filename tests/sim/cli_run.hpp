@@ -15,10 +15,9 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-/// `env` is put before the command (e.g. "LIBGL_ALWAYS_SOFTWARE=1").
-inline CliRun runCli(const std::string& arguments, const std::string& env = "") {
-  const std::string command =
-      env + (env.empty() ? "" : " ") + "'" + std::string(SERVOTREE_CLI) + "' " + arguments + " 2>&1";
+/// Any shell command line, its stderr joined to its stdout.
+inline CliRun runShell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CliRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -27,6 +26,11 @@ inline CliRun runCli(const std::string& arguments, const std::string& env = "") 
   const int status = pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+/// `servotree ARGUMENTS`; `env` is put before the command (e.g. "LIBGL_ALWAYS_SOFTWARE=1").
+inline CliRun runCli(const std::string& arguments, const std::string& env = "") {
+  return runShell(env + (env.empty() ? "" : " ") + "'" + std::string(SERVOTREE_CLI) + "' " + arguments);
 }
 
 }  // namespace servotree::test
