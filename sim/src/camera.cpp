@@ -30,9 +30,11 @@ Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
 CameraView wristView(const CameraSpec& spec, const Eigen::Isometry3d& T_base_tcp, int w, int h) {
   CameraView v;
   v.intrinsics = d435Intrinsics(w, h, spec.fx_per_width);
-  v.T_base_cam = T_base_tcp * wristCameraPose(spec);
+  // Rendered from where the camera really is; the robot reports wristCameraPose(spec).
+  v.T_base_cam = T_base_tcp * wristCameraPose(spec) * spec.T_camreported_cam;
   v.near_m = spec.near_m;
   v.far_m = spec.far_m;
+  v.noise = spec.image_noise;
   return v;
 }
 

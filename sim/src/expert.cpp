@@ -18,6 +18,7 @@ double symmetry(ShapeKind kind) {
     case ShapeKind::kSquare: return M_PI / 2;
     case ShapeKind::kTriangle: return 2 * M_PI / 3;
     case ShapeKind::kCircle: return 0;
+    case ShapeKind::kHexagon: return M_PI / 3;
   }
   return 0;
 }
@@ -77,7 +78,7 @@ void Expert::fail(const std::string& why) {
 
 double Expert::graspYaw() const {
   // Fingers close along the tool y axis, which for a gripper-down yaw psi points at psi - 90 deg.
-  // Close across two faces (square), across a face and the opposite edge (triangle), anywhere
+  // Close across two faces (square, hexagon), across a face and the opposite edge (triangle), anywhere
   // on a cylinder; of the equivalent yaws take the one nearest the current tool yaw.
   const BlockSpec& b = robot_.world().scene().blocks[block_];
   const Eigen::Isometry3d T = robot_.world().blockPose(block_);

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "image_noise.hpp"
 #include "mesh_builder.hpp"
 #include "servotree/sim/rng.hpp"
 #include "servotree/sim/world.hpp"
@@ -374,6 +375,7 @@ struct Renderer::Impl {
     glReadPixels(0, 0, t.width, t.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.mask.data);
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw RenderError("renderer: OpenGL error 0x" + std::to_string(err) + " while rendering");
+    detail::applyImageNoise(out.rgb, out.depth_m, k, view.noise, world.seed(), static_cast<std::uint64_t>(world.stepCount()));
     return out;
   }
 

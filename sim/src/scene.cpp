@@ -1,148 +1,19 @@
 #include "servotree/sim/scene.hpp"
 
+#include "scene_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace servotree::sim {
 namespace {
 
-using nlohmann::json;
-
-// Levenshtein distance: how many one-character edits turn a into b.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t k = 0; k <= b.size(); ++k) row[k] = k;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t k = 1; k <= b.size(); ++k) {
-      const std::size_t up = row[k];
-      row[k] = std::min({row[k] + 1, row[k - 1] + 1, diagonal + (a[i - 1] == b[k - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// Reads fields of one JSON object, naming "file: path.field" in every error.
-class Reader {
- public:
-  Reader(const json& j, std::string source, std::string path)
-      : j_(j), source_(std::move(source)), path_(std::move(path)) {
-    if (!j_.is_object()) fail("", "expected an object");
-  }
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    std::string where = path_;
-    if (!field.empty()) where += (where.empty() ? "" : ".") + field;
-    throw SceneError(source_ + ": " + (where.empty() ? "" : where + ": ") + what);
-  }
-
-  bool has(const char* f) const { return j_.contains(f); }
-
-  /// Fails on a field not in `known`, suggesting the nearest known name: a misspelt field
-  /// would otherwise be ignored silently and its default used.
-  void only(std::initializer_list<const char*> known) const {
-    for (const auto& item : j_.items()) {
-      const std::string& key = item.key();
-      std::string best;
-      std::size_t best_distance = std::string::npos;
-      bool found = false;
-      for (const char* k : known) {
-        if (key == k) {
-          found = true;
-          break;
-        }
-        const std::size_t d = editDistance(key, k);
-        if (d < best_distance) {
-          best_distance = d;
-          best = k;
-        }
-      }
-      if (found) continue;
-      std::string what = "unknown field";
-      // Only a near miss (a typo, not a different word) earns a suggestion.
-      if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 3))
-        what += " (did you mean '" + best + "'?)";
-      else {
-        what += " (known:";
-        for (const char* k : known) what += std::string(" ") + k;
-        what += ")";
-      }
-      fail(key, what);
-    }
-  }
-  const json& raw(const char* f) const { return j_.at(f); }
-  std::string childPath(const std::string& f) const { return path_.empty() ? f : path_ + "." + f; }
-  const std::string& source() const { return source_; }
-
-  Reader child(const char* f) const {
-    if (!j_.contains(f)) fail(f, "missing");
-    if (!j_.at(f).is_object()) fail(f, "expected an object");
-    return Reader(j_.at(f), source_, childPath(f));
-  }
-
-  double number(const char* f, double fallback, double lo = -INFINITY, double hi = INFINITY,
-                bool required = false) const {
-    if (!j_.contains(f)) {
-      if (required) fail(f, "missing");
-      return fallback;
-    }
-    const json& v = j_.at(f);
-    if (!v.is_number()) fail(f, "expected a number, got " + v.dump());
-    const double x = v.get<double>();
-    if (!(x >= lo && x <= hi)) {
-      std::ostringstream s;
-      s << "expected a number in [" << lo << ", " << hi << "], got " << x;
-      fail(f, s.str());
-    }
-    return x;
-  }
-  double positive(const char* f, double fallback, bool required = false) const {
-    const double x = number(f, fallback, -INFINITY, INFINITY, required);
-    if (!(x > 0)) fail(f, "expected a number > 0, got " + j_.at(f).dump());
-    return x;
-  }
-  std::string text(const char* f, const std::string& fallback, bool required = false) const {
-    if (!j_.contains(f)) {
-      if (required) fail(f, "missing");
-      return fallback;
-    }
-    if (!j_.at(f).is_string()) fail(f, "expected a string, got " + j_.at(f).dump());
-    return j_.at(f).get<std::string>();
-  }
-  template <int N>
-  Eigen::Matrix<double, N, 1> vec(const char* f, const Eigen::Matrix<double, N, 1>& fallback,
-                                  bool required = false) const {
-    if (!j_.contains(f)) {
-      if (required) fail(f, "missing");
-      return fallback;
-    }
-    const json& v = j_.at(f);
-    if (!v.is_array() || v.size() != N) fail(f, "expected an array of " + std::to_string(N) + " numbers");
-    Eigen::Matrix<double, N, 1> out;
-    for (int i = 0; i < N; ++i) {
-      if (!v[i].is_number()) fail(f, "element " + std::to_string(i) + " is not a number");
-      out[i] = v[i].get<double>();
-    }
-    return out;
-  }
-  Eigen::Vector2d range(const char* f, const Eigen::Vector2d& fallback) const {
-    Eigen::Vector2d r = vec<2>(f, fallback);
-    if (r[0] > r[1]) fail(f, "range minimum exceeds maximum");
-    return r;
-  }
-
- private:
-  const json& j_;
-  std::string source_;
-  std::string path_;
-};
+using detail::json;
+using detail::Reader;
 
 Eigen::Vector3d color(const Reader& r, const char* f, const Eigen::Vector3d& fallback) {
   const Eigen::Vector3d c = r.vec<3>(f, fallback);
@@ -198,21 +69,11 @@ double insideDistance(const Polygon2& poly, const Eigen::Vector2d& x) {
   return d;
 }
 
-// The widest gap between a block's footprint and its hole's outline, both centred, over the
-// block's yaws (the hole's own yaw, then half-degree steps): negative when no yaw lets it pass.
-// A circle block is taken as a 128-gon circumscribing it, so a fit is never overstated.
-double bestFitGap(const BlockSpec& block, const HoleSpec& hole) {
-  const Polygon2 outline = shapeOutline(hole.shape, hole.size_m, hole.clearance_m);
+// A block's footprint for the fit check: a circle block is taken as a 128-gon circumscribing
+// it, so a fit is never overstated.
+double blockFitGap(const BlockSpec& block, const HoleSpec& hole) {
   const Polygon2 footprint = shapeOutline(block.shape, block.size_m, 0.0, 128);
-  const int yaws = block.shape == ShapeKind::kCircle ? 1 : 720;
-  double best = -INFINITY;
-  for (int k = 0; k < yaws; ++k) {
-    const Eigen::Rotation2Dd R(hole.yaw_rad + k * M_PI / 360);
-    double gap = INFINITY;
-    for (const auto& v : footprint) gap = std::min(gap, insideDistance(outline, R * v));
-    best = std::max(best, gap);
-  }
-  return best;
+  return bestFitGap(footprint, hole, block.shape == ShapeKind::kCircle ? 1 : 720);
 }
 
 void validateGeometry(const SceneSpec& s, const Reader& root) {
@@ -239,7 +100,7 @@ void validateGeometry(const SceneSpec& s, const Reader& root) {
     const std::string f = "blocks[" + std::to_string(i) + "]";
     const int h = s.holeIndex(s.blocks[i].hole);
     if (h < 0) root.fail(f + ".hole", "no hole named '" + s.blocks[i].hole + "'");
-    const double gap_m = bestFitGap(s.blocks[i], b.holes[h]);
+    const double gap_m = blockFitGap(s.blocks[i], b.holes[h]);
     if (gap_m < kMinFitGap_m) {
       std::ostringstream m;
       m << "the " << toString(s.blocks[i].shape) << " block (size_m " << s.blocks[i].size_m
@@ -255,6 +116,18 @@ void validateGeometry(const SceneSpec& s, const Reader& root) {
 }
 
 }  // namespace
+
+double bestFitGap(const Polygon2& footprint, const HoleSpec& hole, int yaw_steps) {
+  const Polygon2 outline = shapeOutline(hole.shape, hole.size_m, hole.clearance_m);
+  double best = -INFINITY;
+  for (int k = 0; k < yaw_steps; ++k) {
+    const Eigen::Rotation2Dd R(hole.yaw_rad + k * M_PI / 360);
+    double gap = INFINITY;
+    for (const auto& v : footprint) gap = std::min(gap, insideDistance(outline, R * v));
+    best = std::max(best, gap);
+  }
+  return best;
+}
 
 int SceneSpec::blockIndex(const std::string& n) const {
   for (std::size_t i = 0; i < blocks.size(); ++i)
@@ -277,11 +150,32 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
   } catch (const json::parse_error& e) {
     throw SceneError(source + ": not valid JSON: " + e.what());
   }
+  const Reader root(j, source, "");
+  // A variation scene: another scene with variations on top, e.g.
+  // {"base": "shape_sorting", "variations": {"recolour": {"strength": 0.5}}}.
+  if (root.has("base")) {
+    root.only({"base", "variations"});
+    namespace fs = std::filesystem;
+    std::string base = root.text("base", "", true);
+    const fs::path beside = fs::path(source).parent_path() / base;
+    std::error_code ec;
+    // A relative file is looked for beside this one first, then as --scene would take it.
+    if (fs::path(base).is_relative() && fs::is_regular_file(beside, ec)) base = beside.string();
+    SceneSpec s;
+    try {
+      s = loadScene(resolveScenePath(base));
+    } catch (const SceneError& e) {
+      root.fail("base", e.what());
+    }
+    if (!s.variations.empty()) root.fail("base", "the base scene has variations of its own; give them all here");
+    s.source = source;
+    if (root.has("variations")) s.variations = detail::readVariations(root.child("variations"), s.blocks);
+    return s;
+  }
   SceneSpec s;
   s.source = source;
-  const Reader root(j, source, "");
   root.only({"name", "physics", "table", "box", "blocks", "placement", "lights", "ambient", "background", "home",
-             "wrist_camera"});
+             "wrist_camera", "variations"});
   s.name = root.text("name", "", true);
 
   if (root.has("physics")) {
@@ -388,6 +282,7 @@ SceneSpec parseScene(const std::string& text, const std::string& source) {
     s.home.yaw_rad = h.number("yaw_rad", s.home.yaw_rad, -3.15, 3.15);
     if (s.home.p_tcp_m.z() < 0.05) h.fail("p_tcp_m", "the TCP would start less than 5 cm above the table");
   }
+  if (root.has("variations")) s.variations = detail::readVariations(root.child("variations"), s.blocks);
   validateGeometry(s, root);
   return s;
 }

@@ -29,7 +29,8 @@ ShapeKind shapeKindFromString(const std::string& t) {
   if (t == "square") return ShapeKind::kSquare;
   if (t == "circle") return ShapeKind::kCircle;
   if (t == "triangle") return ShapeKind::kTriangle;
-  throw std::invalid_argument("unknown shape '" + t + "' (expected square, circle or triangle)");
+  if (t == "hexagon") return ShapeKind::kHexagon;
+  throw std::invalid_argument("unknown shape '" + t + "' (expected square, circle, triangle or hexagon)");
 }
 
 const char* toString(ShapeKind k) {
@@ -37,6 +38,7 @@ const char* toString(ShapeKind k) {
     case ShapeKind::kSquare: return "square";
     case ShapeKind::kCircle: return "circle";
     case ShapeKind::kTriangle: return "triangle";
+    case ShapeKind::kHexagon: return "hexagon";
   }
   return "?";
 }
@@ -57,6 +59,7 @@ Polygon2 shapeOutline(ShapeKind kind, double size_m, double clearance_m, int cir
     case ShapeKind::kSquare: return regularPolygon(4, size_m / 2 + clearance_m);
     case ShapeKind::kCircle: return regularPolygon(circle_sides, size_m / 2 + clearance_m);
     case ShapeKind::kTriangle: return regularPolygon(3, size_m / (2 * std::sqrt(3.0)) + clearance_m);
+    case ShapeKind::kHexagon: return regularPolygon(6, size_m / 2 + clearance_m);
   }
   return {};
 }
@@ -66,6 +69,7 @@ double circumradius(ShapeKind kind, double size_m) {
     case ShapeKind::kSquare: return size_m / std::sqrt(2.0);
     case ShapeKind::kCircle: return size_m / 2;
     case ShapeKind::kTriangle: return size_m / std::sqrt(3.0);
+    case ShapeKind::kHexagon: return size_m / std::sqrt(3.0);
   }
   return 0;
 }

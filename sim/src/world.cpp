@@ -18,6 +18,7 @@
 #include "home_pose.hpp"
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/rng.hpp"
+#include "servotree/sim/variations.hpp"
 #include "warm_started_solver.hpp"
 
 namespace servotree::sim {
@@ -114,6 +115,8 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
   std::vector<std::unique_ptr<btRigidBody>> blocks;
+  std::vector<btRigidBody*> props;  // distractors and occluders (owned by statics or movable_props)
+  std::vector<std::unique_ptr<btRigidBody>> movable_props;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
 
   std::unique_ptr<btMultiBody> arm;
@@ -141,7 +144,9 @@ struct World::Impl {
 
   std::function<void()> step_observer;
 
-  Impl(const SceneSpec& s, std::uint64_t sd, const GripperSpec& g) : scene(s), seed(sd), gripper(g) {
+  // The scene as its variations make it for this seed; the blocks lie where the scene as given
+  // puts them (an unseen block's new footprint does not move the layout).
+  Impl(const SceneSpec& s, std::uint64_t sd, const GripperSpec& g) : scene(applyVariations(s, sd)), seed(sd), gripper(g) {
     if (!(gripper.grasp_force_N > 0 && gripper.grasp_force_N <= kHandContinuousForce_N))
       throw std::invalid_argument("gripper grasp_force_N = " + std::to_string(gripper.grasp_force_N) +
                                   " N: the Franka Hand grasps with more than 0 and at most 70 N continuously");
@@ -168,8 +173,9 @@ struct World::Impl {
     visuals.reserve(256);
     buildTable();
     buildBox();
-    buildBlocks();
+    buildBlocks(drawBlockPoses(s, seed));
     buildArm();
+    buildProps();
     status.resize(blocks.size());
     previous_z.resize(blocks.size());
     for (std::size_t i = 0; i < blocks.size(); ++i) previous_z[i] = blocks[i]->getWorldTransform().getOrigin().z();
@@ -182,6 +188,7 @@ struct World::Impl {
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     if (arm) world->removeMultiBody(arm.get());
     for (auto& b : blocks) world->removeRigidBody(b.get());
+    for (auto& b : movable_props) world->removeRigidBody(b.get());
     for (auto& b : statics) world->removeRigidBody(b.get());
   }
 
@@ -286,6 +293,18 @@ struct World::Impl {
     addStatic(compound, T_base_box, b.friction);
   }
 
+  // A convex prism (centred, z from -height/2 to height/2) from its outline already pulled in
+  // by the margin: Bullet grows a hull by its margin, so the collision surface is the true prism.
+  btCollisionShape* prismShape(const Polygon2& inset_outline, double height_m) {
+    auto* hull = new btConvexHullShape();
+    for (const auto& v : inset_outline) {
+      hull->addPoint(btVector3(v.x(), v.y(), -height_m / 2 + kMargin_m), false);
+      hull->addPoint(btVector3(v.x(), v.y(), height_m / 2 - kMargin_m), false);
+    }
+    hull->recalcLocalAabb();
+    return keep(hull);
+  }
+
   btCollisionShape* blockShape(const BlockSpec& b, MeshSpec& mesh) {
     const double hh = b.height_m / 2;
     switch (b.shape) {
@@ -297,27 +316,19 @@ struct World::Impl {
         mesh.radius_m = b.size_m / 2;
         mesh.length_m = b.height_m;
         return keep(new btCylinderShapeZ(btVector3(b.size_m / 2, b.size_m / 2, hh)));
-      case ShapeKind::kTriangle: {
-        // Hull vertices pulled in by the margin so the collision surface is the true prism.
-        const Polygon2 tri = shapeOutline(ShapeKind::kTriangle, b.size_m, -kMargin_m);
-        auto* hull = new btConvexHullShape();
-        for (const auto& v : tri) {
-          hull->addPoint(btVector3(v.x(), v.y(), -hh + kMargin_m), false);
-          hull->addPoint(btVector3(v.x(), v.y(), hh - kMargin_m), false);
-        }
-        hull->recalcLocalAabb();
+      case ShapeKind::kTriangle:
+      case ShapeKind::kHexagon: {
         mesh.kind = MeshSpec::Kind::kPrism;
-        mesh.polygon = shapeOutline(ShapeKind::kTriangle, b.size_m, 0.0);
+        mesh.polygon = shapeOutline(b.shape, b.size_m, 0.0);
         mesh.z_min_m = -hh;
         mesh.z_max_m = hh;
-        return keep(hull);
+        return prismShape(shapeOutline(b.shape, b.size_m, -kMargin_m), b.height_m);
       }
     }
     return nullptr;
   }
 
-  void buildBlocks() {
-    const std::vector<Eigen::Isometry3d> poses = drawBlockPoses(scene, seed);
+  void buildBlocks(const std::vector<Eigen::Isometry3d>& poses) {
     for (std::size_t i = 0; i < scene.blocks.size(); ++i) {
       const BlockSpec& b = scene.blocks[i];
       MeshSpec mesh;
@@ -341,6 +352,50 @@ struct World::Impl {
   }
 
   int armBody(int link) const { return 1 + static_cast<int>(blocks.size()) + link; }
+  int propBody(int prop) const { return armBody(9) + prop; }
+
+  // Distractors (movable, like blocks) and occluders (fixed to the table): real bodies that the
+  // arm, the blocks and the table collide with, drawn with their own mask ids.
+  void buildProps() {
+    for (std::size_t i = 0; i < scene.props.size(); ++i) {
+      const PropSpec& p = scene.props[i];
+      MeshSpec mesh;
+      btCollisionShape* shape = nullptr;
+      if (p.round) {
+        mesh.kind = MeshSpec::Kind::kCylinder;
+        mesh.radius_m = p.diameter_m / 2;
+        mesh.length_m = p.height_m;
+        shape = keep(new btCylinderShapeZ(btVector3(p.diameter_m / 2, p.diameter_m / 2, p.height_m / 2)));
+      } else {
+        mesh.kind = MeshSpec::Kind::kPrism;
+        mesh.polygon = p.footprint;
+        mesh.z_min_m = -p.height_m / 2;
+        mesh.z_max_m = p.height_m / 2;
+        shape = prismShape(insetPolygon(p.footprint, kMargin_m), p.height_m);
+      }
+      btRigidBody* body = nullptr;
+      if (p.mass_kg <= 0) {
+        body = addStatic(shape, p.T_base_prop, p.friction);
+      } else {
+        btVector3 inertia(0, 0, 0);
+        shape->calculateLocalInertia(p.mass_kg, inertia);
+        auto* ms = new btDefaultMotionState(bt(p.T_base_prop));
+        motion_states.emplace_back(ms);
+        btRigidBody::btRigidBodyConstructionInfo info(p.mass_kg, ms, shape, inertia);
+        info.m_friction = p.friction;
+        info.m_restitution = 0.0;
+        info.m_linearDamping = 0.05;
+        info.m_angularDamping = 0.05;
+        body = new btRigidBody(info);
+        body->setActivationState(DISABLE_DEACTIVATION);
+        movable_props.emplace_back(body);
+        world->addRigidBody(body, kGroupBlock, kGroupStatic | kGroupBlock | kGroupArm);
+      }
+      props.push_back(body);
+      addVisual(propBody(static_cast<int>(i)), Eigen::Isometry3d::Identity(), mesh, p.material,
+                p.role == PropSpec::Role::kOccluder ? kOccluderId : kDistractorId);
+    }
+  }
 
   void buildArm() {
     Material arm_white;
@@ -630,6 +685,8 @@ void World::placeBlock(int i, const Eigen::Isometry3d& T) {
   impl_->previous_z[i] = (impl_->T_base_box.inverse() * T.translation()).z();
   impl_->status[i] = BlockStatus{};
 }
+int World::propCount() const { return static_cast<int>(impl_->props.size()); }
+Eigen::Isometry3d World::propPose(int i) const { return eig(impl_->props.at(i)->getWorldTransform()); }
 BlockStatus World::blockStatus(int i) const { return impl_->status.at(i); }
 Eigen::Isometry3d World::holePose(int h) const {
   const HoleSpec& hole = impl_->scene.box.holes.at(h);
@@ -681,6 +738,7 @@ std::vector<Eigen::Isometry3d> World::bodyPoses() const {
   poses.push_back(Eigen::Isometry3d::Identity());
   for (const auto& b : impl_->blocks) poses.push_back(eig(b->getWorldTransform()));
   for (int i = 0; i < 9; ++i) poses.push_back(eig(impl_->arm->getLink(i).m_collider->getWorldTransform()));
+  for (const btRigidBody* p : impl_->props) poses.push_back(eig(p->getWorldTransform()));
   return poses;
 }
 std::vector<double> World::stateVector() const {

@@ -1,6 +1,8 @@
 servotree_add_test(test_sim
   SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp test_expert_tower.cpp
   LIBS servotree_sim)
+# The robustness variations: appearance, objects, seeds and bad input.
+servotree_add_test(test_variations SOURCES test_variations.cpp LIBS servotree_sim)
 # Fidelity against a real Panda over many seeds (physics only).
 servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp test_physics_rest.cpp test_expert_tight.cpp LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.

@@ -21,7 +21,9 @@ Eigen::Isometry3d wristCameraPose(const CameraSpec& spec);
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye_m, const Eigen::Vector3d& target_m,
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
-/// The wrist camera view for the current TCP pose, at a resolution (D435-like intrinsics).
+/// The wrist camera view for the current TCP pose, at a resolution (D435-like intrinsics), with
+/// the camera variations of `spec`: rendered from wristCameraPose(spec) * T_camreported_cam (a
+/// mounting error) and with its image noise.
 CameraView wristView(const CameraSpec& spec, const Eigen::Isometry3d& T_base_tcp, int width_px, int height_px);
 
 /// The fixed scene camera: in front of and above the table, looking at the box and blocks.

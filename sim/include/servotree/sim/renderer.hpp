@@ -43,6 +43,9 @@ struct CameraView {
   Eigen::Isometry3d T_base_cam = Eigen::Isometry3d::Identity();
   double near_m = 0.02;
   double far_m = 4.0;
+  /// Camera noise put on the rendered images (the camera variations; none by default), drawn
+  /// per frame from the world's seed and step count: the same episode gives the same noise.
+  ImageNoiseSpec noise;
 };
 
 /// D435-like depth camera intrinsics at a resolution: fx = fy = fx_per_width * width,

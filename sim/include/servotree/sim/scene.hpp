@@ -88,6 +88,14 @@ struct LightSpec {
   double intensity = 0.8;
 };
 
+/// What the wrist camera's images suffer besides the exact rendering (the camera variations;
+/// zero = none). Applied by the renderer to every view made by wristView().
+struct ImageNoiseSpec {
+  double rgb_sigma = 0;     ///< Gaussian noise per channel, in 8-bit levels
+  double blur_sigma_px = 0;  ///< Gaussian blur of the RGB image (the depth stays sharp)
+  bool depth_d435 = false;   ///< the D435-like depth noise of --depth-noise d435 (camera.hpp)
+};
+
 struct CameraSpec {
   int width_px = 256;
   int height_px = 256;
@@ -96,6 +104,12 @@ struct CameraSpec {
   double far_m = 4.0;
   Eigen::Vector3d p_tcp_cam_m{0.08, 0.0, -0.08};  ///< wrist camera position in the TCP frame
   double pitch_rad = -0.50;  ///< tilt of the optical axis towards the fingers (about TCP y)
+  /// Set by the variations, not read from wrist_camera: where the camera really is in the frame
+  /// the robot reports (T_tcp_cam from p_tcp_cam_m and pitch_rad). Identity unless the mounting
+  /// variation is on: then images are rendered from T_tcp_cam * T_camreported_cam while the
+  /// Observation still says T_tcp_cam, as after a poor hand-eye calibration.
+  Eigen::Isometry3d T_camreported_cam = Eigen::Isometry3d::Identity();
+  ImageNoiseSpec image_noise;  ///< set by the variations, not read from wrist_camera
 };
 
 /// Where an episode starts: the arm is put (by IK, before the first step) at this gripper-down
@@ -106,6 +120,31 @@ struct HomeSpec {
   bool given = false;
   Eigen::Vector3d p_tcp_m{0.46, 0.0, 0.40};
   double yaw_rad = 0.0;
+};
+
+/// One nuisance variation of the live scene (the robustness experiments, docs/robustness.md),
+/// as the scene file's "variations" object or `--vary NAME[:STRENGTH]` give it. Each is drawn
+/// from the episode's seed (variations.hpp): the same seed gives the same variation.
+struct VariationSpec {
+  std::string name;        ///< same_colour, recolour, distractors, ... (variationNames())
+  double strength = 1.0;   ///< in [0, 1]; 0 is the nominal scene; ignored by those without one
+  std::string block;       ///< same_colour, unseen_block, occluder: which block (empty: drawn)
+};
+
+/// An object on the table that is not a block: a distractor or an occluder, added by the
+/// variations. A real Bullet body (static when mass_kg is 0), never counted as a block.
+struct PropSpec {
+  enum class Role { kDistractor, kOccluder };
+  std::string name;       ///< "distractor 1", "occluder"
+  Role role = Role::kDistractor;
+  bool round = false;     ///< a Z cylinder of diameter_m, else the prism of footprint
+  Polygon2 footprint;     ///< convex, counter-clockwise, centred in the prop frame
+  double diameter_m = 0;
+  double height_m = 0.03;
+  double mass_kg = 0.0;   ///< 0: fixed to the table
+  double friction = 0.6;
+  Material material;
+  Eigen::Isometry3d T_base_prop = Eigen::Isometry3d::Identity();  ///< centre, resting on the table
 };
 
 struct PhysicsSpec {
@@ -128,6 +167,12 @@ struct SceneSpec {
   Eigen::Vector3d background{0.55, 0.62, 0.70};
   CameraSpec wrist_camera;
   HomeSpec home;
+  /// The scene file's "variations" (and --vary overlays), as given; World applies them for its
+  /// seed (applyVariations), so a World's scene() holds their effect and these stay as given.
+  std::vector<VariationSpec> variations;
+  /// Distractors and occluders: empty in a scene file, filled by applyVariations.
+  std::vector<PropSpec> props;
+  bool variations_applied = false;  ///< set by applyVariations: applying again changes nothing
 
   /// Index of the block called `name`; throws SceneError listing the names when there is none.
   int blockIndex(const std::string& name) const;
@@ -140,6 +185,11 @@ struct SceneSpec {
 SceneSpec loadScene(const std::string& path);
 /// Same, from JSON text; `source` names it in messages.
 SceneSpec parseScene(const std::string& json_text, const std::string& source);
+
+/// Widest gap (metres) between a footprint and a hole's outline, both centred, over the
+/// footprint's yaws (the hole's own yaw, then `yaw_steps` half-degree steps): negative when it
+/// passes the hole at no yaw. The loader's "block fits its hole" check (at least 0.2 mm).
+double bestFitGap(const Polygon2& footprint, const HoleSpec& hole, int yaw_steps = 720);
 
 /// The folder holding the shipped scenes (sim/scenes in the source tree).
 std::string shippedSceneDir();

@@ -11,9 +11,11 @@ namespace servotree::sim {
 
 using Polygon2 = std::vector<Eigen::Vector2d>;  ///< counter-clockwise vertices, metres
 
-enum class ShapeKind { kSquare, kCircle, kTriangle };
+/// Block and hole profiles. The shipped scenes use the first three; the hexagon is the unseen
+/// block of the robustness variations (variations.hpp), usable in any scene file.
+enum class ShapeKind { kSquare, kCircle, kTriangle, kHexagon };
 
-/// "square" / "circle" / "triangle"; throws std::invalid_argument for anything else.
+/// "square" / "circle" / "triangle" / "hexagon"; throws std::invalid_argument for anything else.
 ShapeKind shapeKindFromString(const std::string& text);
 const char* toString(ShapeKind kind);
 
@@ -21,7 +23,8 @@ const char* toString(ShapeKind kind);
 /// edge's outward normal points along +x rotated by `rotation_rad`.
 Polygon2 regularPolygon(int sides, double apothem_m, double rotation_rad = 0.0);
 
-/// Outline of a block's footprint (size_m: square side, circle diameter, triangle side) grown
+/// Outline of a block's footprint (size_m: square side, circle diameter, triangle side, hexagon
+/// width across flats) grown
 /// outward by clearance_m on every side. Circles are polygons with `circle_sides` edges that
 /// circumscribe the grown circle, so the hole is never smaller than asked.
 Polygon2 shapeOutline(ShapeKind kind, double size_m, double clearance_m, int circle_sides = 32);

@@ -11,7 +11,16 @@
 namespace servotree::sim {
 
 /// Object ids in the mask image (CV_16UC1 when exported). Blocks are kFirstBlockId + index.
-enum ObjectId : int { kBackgroundId = 0, kTableId = 1, kBoxId = 2, kRobotId = 3, kFirstBlockId = 10 };
+/// Distractors and the occluder (the variations' props) are kDistractorId and kOccluderId.
+enum ObjectId : int {
+  kBackgroundId = 0,
+  kTableId = 1,
+  kBoxId = 2,
+  kRobotId = 3,
+  kDistractorId = 4,
+  kOccluderId = 5,
+  kFirstBlockId = 10
+};
 
 struct MeshSpec {
   enum class Kind { kBox, kPrism, kCapsule, kCylinder } kind = Kind::kBox;

@@ -65,6 +65,7 @@ struct GripperSpec {
 
 class World {
  public:
+  /// Applies the scene's variations for `seed` (variations.hpp): scene() is the varied scene.
   /// Throws SceneError for a scene the world cannot be built from, std::invalid_argument for a
   /// gripper outside the hand's ratings.
   World(const SceneSpec& scene, std::uint64_t seed, const GripperSpec& gripper = {});
@@ -92,6 +93,11 @@ class World {
   /// Puts a block at rest at a pose (scene set-up and tests only; never used by the robot).
   void placeBlock(int block, const Eigen::Isometry3d& T_base_block);
   BlockStatus blockStatus(int block) const;
+
+  // --- props ----------------------------------------------------------------------------
+  /// Distractors and occluders of the variations (scene().props says what each is).
+  int propCount() const;
+  Eigen::Isometry3d propPose(int prop) const;  ///< base frame, prop centre
   /// Pose of a hole's centre on the lid top surface, base frame (z up).
   Eigen::Isometry3d holePose(int hole) const;
   /// Top surface height of the lid (base frame z).
