@@ -5,3 +5,5 @@ add_library(servotree_nodes SHARED ${nodes_sources})
 add_library(servotree::nodes ALIAS servotree_nodes)
 target_include_directories(servotree_nodes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(servotree_nodes PUBLIC servotree::engine servotree::servo servotree::robot)
+# The learned distance's shipped weights, read in place like the shipped scenes.
+target_compile_definitions(servotree_nodes PRIVATE SERVOTREE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")

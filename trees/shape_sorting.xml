@@ -23,7 +23,7 @@
             <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
-              <SubTree ID="SortOneBlock" distance="{distance}" sorted="{sorted}"/>
+              <SubTree ID="SortOneBlock" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
             </Fallback>
             <ScriptCondition name="step_succeeded" code="!step_failed"/>
@@ -36,7 +36,7 @@
 
   <BehaviorTree ID="SortOneBlock">
     <Sequence>
-      <SelectDemo distance="{distance}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
+      <SelectDemo distance="{distance}" weights="{weights}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
       <ServoToFrame name="servo_grasp" demo="{demo}" part="grasp"/>
       <Grasp/>
       <Insert demo="{demo}"/>
@@ -48,6 +48,7 @@
   <TreeNodesModel>
     <SubTree ID="SortOneBlock">
       <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>
   </TreeNodesModel>

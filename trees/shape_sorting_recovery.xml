@@ -24,7 +24,7 @@
             <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
-              <SubTree ID="SortOneBlockReselecting" distance="{distance}" sorted="{sorted}"/>
+              <SubTree ID="SortOneBlockReselecting" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
             </Fallback>
             <ScriptCondition name="step_succeeded" code="!step_failed"/>
@@ -38,7 +38,7 @@
   <BehaviorTree ID="SortOneBlockReselecting">
     <RetryUntilSuccessful num_attempts="3">
       <Fallback>
-        <SubTree ID="SortOneBlock" distance="{distance}" sorted="{sorted}"/>
+        <SubTree ID="SortOneBlock" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
         <Sequence name="recover_then_select_again">
           <Recover demo="{recovered_demo}" object="{recovered_object}" score="{recovered_score}"/>
           <AlwaysFailure/>
@@ -50,6 +50,7 @@
   <TreeNodesModel>
     <SubTree ID="SortOneBlockReselecting">
       <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>
   </TreeNodesModel>

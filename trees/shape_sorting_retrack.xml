@@ -20,7 +20,7 @@
             <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
-              <SubTree ID="SortOneBlockRetracking" distance="{distance}" sorted="{sorted}"/>
+              <SubTree ID="SortOneBlockRetracking" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
             </Fallback>
             <ScriptCondition name="step_succeeded" code="!step_failed"/>
@@ -33,7 +33,7 @@
 
   <BehaviorTree ID="SortOneBlockRetracking">
     <Sequence>
-      <SelectDemo distance="{distance}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
+      <SelectDemo distance="{distance}" weights="{weights}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
       <RetryUntilSuccessful num_attempts="3">
         <Fallback>
           <Sequence name="follow_the_demo">
@@ -56,6 +56,7 @@
   <TreeNodesModel>
     <SubTree ID="SortOneBlockRetracking">
       <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>
   </TreeNodesModel>

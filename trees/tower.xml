@@ -35,7 +35,7 @@
             <ScriptCondition name="blocks_left" code="sorted &lt; 3"/>
             <SubTree ID="ABlockIsSeen"/>
             <Fallback>
-              <SubTree ID="SortOneBlockReselecting" distance="{distance}" sorted="{sorted}"/>
+              <SubTree ID="SortOneBlockReselecting" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
             </Fallback>
             <ScriptCondition name="step_succeeded" code="!step_failed"/>

@@ -104,6 +104,7 @@ void EpisodeSteps::close() {
   row["reason"] = step_.reason;
   row["verdict"] = verdictOf(step_);
   row["sim_start_s"] = step_.sim_started_s;
+  row["select_wall_s"] = step_.select.value("selection_s", 0.0);
   row["wall_s"] = secondsSince(step_.started);
   steps_.push_back(row);
   open_ = false;

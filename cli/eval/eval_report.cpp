@@ -73,7 +73,7 @@ std::string scoresText(const nlohmann::json& candidates) {
 void writeCsv(const fs::path& file, const std::vector<nlohmann::json>& rows) {
   static const std::vector<std::string> columns = {
       "seed", "variant", "step", "in_hand", "selected_demo", "selected_block", "distance", "scores", "servo_steps",
-      "ticks", "failed_node", "reason", "verdict", "cause", "episode_inserted", "blocks", "tree_status", "faults_fired", "wall_s"};
+      "ticks", "failed_node", "reason", "verdict", "cause", "episode_inserted", "blocks", "tree_status", "faults_fired", "select_wall_s", "wall_s"};
   std::ostringstream out;
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
   out << "\n";
@@ -82,7 +82,7 @@ void writeCsv(const fs::path& file, const std::vector<nlohmann::json>& rows) {
       const std::string& name = columns[c];
       std::string text;
       if (name == "scores") text = scoresText(r["candidates"]);
-      else if (name == "wall_s") text = number(r["wall_s"].get<double>(), 3);
+      else if (name == "wall_s" || name == "select_wall_s") text = number(r.value(name, 0.0), 3);
       else if (r[name].is_string()) text = r[name].get<std::string>();
       else text = r[name].dump();
       out << (c ? "," : "") << csvField(text);
@@ -157,8 +157,21 @@ std::string markdown(const EvalConfig& config, const nlohmann::json& summary) {
     md << "\n";
   }
   const nlohmann::json& t = summary["timing"];
+  md << "\nMean selection time (SelectDemo's view and ranking, per step with a selection):";
+  for (const auto& [variant, seconds] : t["select_wall_s_mean"].items())
+    md << " " << variant << " " << number(seconds, 3) << " s;";
+  md << "\n";
   md << "\nWall time: " << number(t["episode_wall_s_mean"], 1) << " s per episode on average, "
      << number(t["episode_wall_s_total"].get<double>() / 60.0, 1) << " min of episodes in all.\n";
+  const nlohmann::json& split = t["episode_split_s_mean"];
+  if (split["episodes"].get<long>() > 0) {
+    md << "\nWhere an episode's time goes (mean seconds per episode, inside its worker; docs/eval.md, \"Time "
+          "split\"):\n\n| total | setup | physics | rendering | flow | fit | ranking | other |\n"
+          "|---|---|---|---|---|---|---|---|\n|";
+    for (const char* stage : {"total", "setup", "physics", "rendering", "flow", "fit", "ranking", "other"})
+      md << " " << number(split.value(stage, 0.0), 2) << " |";
+    md << "\n";
+  }
   return md.str();
 }
 
@@ -298,9 +311,26 @@ std::vector<nlohmann::json> rowsOf(const EvalConfig& config, const std::vector<n
   return rows;
 }
 
+// The mean of the episodes' time splits (`servotree run`'s result, "time_split_s"), stage by
+// stage; episodes recorded before the split existed are left out of it.
+nlohmann::json meanTimeSplit(const std::vector<nlohmann::json>& episodes) {
+  std::map<std::string, double> sum;
+  long count = 0;
+  for (const nlohmann::json& e : episodes) {
+    const nlohmann::json* split = e.contains("result") ? &e["result"] : nullptr;
+    if (!split || !split->contains("time_split_s")) continue;
+    ++count;
+    for (const auto& [stage, seconds] : (*split)["time_split_s"].items()) sum[stage] += seconds.get<double>();
+  }
+  nlohmann::json mean = {{"episodes", count}};
+  for (const auto& [stage, seconds] : sum) mean[stage] = seconds / double(count);
+  return mean;
+}
+
 nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::json>& rows,
                          const std::vector<nlohmann::json>& episodes) {
   nlohmann::json variants = nlohmann::json::array();
+  nlohmann::json select_means = nlohmann::json::object();  // wall times stay out of the variants' figures
   double wall_total = 0;
   for (const nlohmann::json& e : episodes) wall_total += e.value("wall_s", 0.0);
   for (const Variant& variant : config.variants) {
@@ -311,6 +341,8 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
     for (const std::string& v : kVerdicts) verdicts[v] = 0;
     for (const std::string& c : kCauses) causes[c] = 0;
     std::vector<std::pair<double, long>> servo;  // per step index: sum, count
+    double select_s = 0;
+    long selections = 0;
     for (const nlohmann::json& r : rows) {
       if (r["variant"] != variant.name) continue;
       const std::uint64_t seed = r["seed"];
@@ -320,6 +352,10 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
       first += step == 1 && r["verdict"] == "inserted";
       ++steps;
       ++verdicts[r["verdict"].get<std::string>()];
+      if (!r["selected_demo"].get<std::string>().empty()) {
+        select_s += r.value("select_wall_s", 0.0);
+        ++selections;
+      }
       if (!r["cause"].get<std::string>().empty()) ++causes[r["cause"].get<std::string>()];
       if (servo.size() < std::size_t(step)) servo.resize(std::size_t(step));
       servo[std::size_t(step - 1)].first += r["servo_steps"].get<double>();
@@ -349,11 +385,14 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
                         {"verdicts", verdicts},
                         {"causes", causes},
                         {"servo_steps_by_step", by_step}});
+    select_means[variant.name] = selections ? select_s / double(selections) : 0.0;
   }
   return {{"variants", variants},
           {"episodes", episodes.size()},
           {"timing", {{"episode_wall_s_total", wall_total},
-                      {"episode_wall_s_mean", episodes.empty() ? 0.0 : wall_total / double(episodes.size())}}}};
+                      {"episode_wall_s_mean", episodes.empty() ? 0.0 : wall_total / double(episodes.size())},
+                      {"episode_split_s_mean", meanTimeSplit(episodes)},
+                      {"select_wall_s_mean", select_means}}}};
 }
 
 std::string writeReport(const fs::path& dir, const EvalConfig& config, const std::vector<nlohmann::json>& episodes) {

@@ -5,12 +5,14 @@
 
 namespace servotree::nodes {
 
+std::filesystem::path shippedWeightFile() { return std::filesystem::path(SERVOTREE_MODEL_DIR) / "selector.mlp"; }
+
 bt::PortsList rankingPorts() {
   return {bt::InputPort<std::string>("distance", "reprojection",
                                      "selection distance: point_quality, colour_quality, reprojection, learned or random"),
           bt::InputPort<std::string>("weights", "",
                                      "MLP weight file of the learned distance (servo Mlp::save format); "
-                                     "needed for distance 'learned' only"),
+                                     "empty: the shipped models/selector.mlp; read for distance 'learned' only"),
           bt::InputPort<std::string>("objects", "",
                                      "';'-separated target objects the candidates must have; empty: every object"),
           bt::InputPort<std::string>("part", "grasp",
@@ -27,14 +29,16 @@ void PoolRanker::prepare(const TaskContext& context, const RankingRequest& reque
   params.keep_diagnostics = false;  // the nodes report scores only; flow fields and images are costly
   params.mlp = nullptr;
   if (params.distance == servo::DistanceKind::Learned) {
-    if (request.weights.empty())
-      throw std::invalid_argument("distance 'learned' needs the port 'weights' (an MLP weight file)");
-    const std::filesystem::path file(request.weights);
+    const std::filesystem::path file =
+        request.weights.empty() ? shippedWeightFile() : std::filesystem::path(request.weights);
     if (!mlp_ || file != weights_file_) {
       mlp_.reset();
       std::error_code ec;
       if (!std::filesystem::is_regular_file(file, ec))
-        throw std::invalid_argument("weight file '" + file.string() + "' not found");
+        throw std::invalid_argument("weight file '" + file.string() + "' not found" +
+                                    (request.weights.empty() ? " (the shipped weights of the learned distance; "
+                                                               "set the port 'weights' to use another file)"
+                                                             : ""));
       try {
         servo::Mlp mlp = servo::Mlp::load(file);
         servo::checkLearnedNetwork(mlp);

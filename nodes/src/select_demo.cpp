@@ -1,5 +1,6 @@
 #include "servotree/nodes/select_demo.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -21,6 +22,7 @@ bt::NodeStatus SelectDemo::tick() {
   const double max_score = prepareRanking();
 
   TaskContext& ctx = context();
+  const auto started = std::chrono::steady_clock::now();
   const servo::Observation live = arm().observe();
   servo::Ranking ranking;
   try {
@@ -32,6 +34,8 @@ bt::NodeStatus SelectDemo::tick() {
   const std::string distance = servo::toString(ranker_.distance());
   JsonObject json = rankingJson(ranking, ctx.pool, ranker_.distance(), ranker_.part());
   json.add("max_score", max_score);
+  // What choosing cost (the view and the ranking), for the evaluation's pool-size experiment.
+  json.add("selection_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!ranking.best) {
     emitStep("select", "no candidate has a finite " + distance + " score", json);
     std::string why;

@@ -8,6 +8,7 @@
 
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/flow_image.hpp"
+#include "servotree/servo/stage_clock.hpp"
 #include "flow_params.hpp"
 
 namespace servotree::servo {
@@ -105,6 +106,7 @@ std::unique_ptr<OpticalFlow> makeRlof(const FlowSpec& spec) {
 std::vector<std::string> flowBackendNames() { return {"dis", "farneback", "deepflow", "dualtvl1", "rlof"}; }
 
 cv::Mat OpticalFlow::compute(const cv::Mat& demo, const cv::Mat& live) {
+  const ScopedStage timed(Stage::kFlow);
   const std::string who = "optical flow '" + spec_.backend + "': ";
   if (demo.empty() || live.empty()) throw std::invalid_argument(who + "an input image is empty");
   if (demo.size() != live.size())
@@ -121,6 +123,7 @@ cv::Mat OpticalFlow::compute(const cv::Mat& demo, const cv::Mat& live) {
 }
 
 cv::Mat OpticalFlow::computeInRegion(const cv::Mat& demo, const cv::Mat& live, const cv::Rect& region) {
+  const ScopedStage timed(Stage::kFlow);
   const cv::Rect inside = region & cv::Rect(0, 0, demo.cols, demo.rows);
   if (inside.empty() || demo.size() != live.size() || demo.type() != live.type() ||
       (demo.type() != CV_8UC1 && demo.type() != CV_8UC3))

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "servotree/servo/flow_image.hpp"
+#include "servotree/servo/stage_clock.hpp"
 
 namespace servotree::servo {
 
@@ -131,6 +132,7 @@ std::vector<std::size_t> filterCandidates(const DemoSet& demos, const CandidateF
 }
 
 Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, OpticalFlow& flow, const SelectionParams& params) {
+  const ScopedStage timed(Stage::kRanking);
   if (params.distance == DistanceKind::Learned) {
     if (!params.mlp) throw std::invalid_argument("rankDemonstrations: the learned distance needs a network (SelectionParams::mlp)");
     checkLearnedNetwork(*params.mlp);

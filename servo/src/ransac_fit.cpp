@@ -6,6 +6,8 @@
 #include <random>
 #include <sstream>
 
+#include "servotree/servo/stage_clock.hpp"
+
 namespace servotree::servo {
 
 const char* toString(FitFailureReason reason) {
@@ -180,6 +182,7 @@ FitResult fitUntimed(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, c
 }  // namespace
 
 FitResult fitRigidRansac(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst, const RansacParams& params) {
+  const ScopedStage timed(Stage::kFit);
   if (!params.on_fit_timed) return fitUntimed(src, dst, params);
   const auto start = std::chrono::steady_clock::now();
   FitResult result = fitUntimed(src, dst, params);

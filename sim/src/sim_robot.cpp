@@ -1,5 +1,6 @@
 #include "servotree/sim/sim_robot.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -45,6 +46,7 @@ struct SimRobot::Impl {
   JointVector q_cmd;  // joint set-point at the end of the last control period
   bool moving = false;
   bool halted = true;
+  SimRobot::TimeSpent time_spent;
   Eigen::Isometry3d path_start, path_goal;
   double path_duration = 0, path_time = 0, settle_time = 0;
   robot::MotionReport report;
@@ -242,11 +244,13 @@ struct SimRobot::Impl {
 
   RenderedImages renderWrist() {
     if (!options.render) throw std::logic_error("SimRobot: rendering is off (SimRobotOptions::render)");
+    const auto start = std::chrono::steady_clock::now();
     const CameraView view =
         wristView(world.scene().wrist_camera, world.T_base_tcp(), options.image_width_px, options.image_height_px);
     RenderedImages images = ensureRenderer().render(world, view);
     applyDepthNoise(images.depth_m, view.intrinsics, options.depth_noise,
                     world.seed() * 1000003 + static_cast<std::uint64_t>(world.stepCount()));
+    time_spent.rendering_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return images;
   }
 };
@@ -272,7 +276,13 @@ robot::Observation SimRobot::observe() {
 
 robot::CommandResult SimRobot::commandTcp(const robot::TcpTarget& target) { return impl_->command(target); }
 void SimRobot::commandGripper(robot::GripperCommand c) { impl_->world.commandGripper(c == robot::GripperCommand::kClose); }
-robot::MotionReport SimRobot::advance() { return impl_->advance(); }
+robot::MotionReport SimRobot::advance() {
+  const auto start = std::chrono::steady_clock::now();
+  robot::MotionReport report = impl_->advance();
+  impl_->time_spent.physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+SimRobot::TimeSpent SimRobot::timeSpent() const { return impl_->time_spent; }
 void SimRobot::halt() {
   impl_->hold(impl_->world.jointPositions());
   impl_->moving = false;

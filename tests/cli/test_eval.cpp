@@ -124,6 +124,20 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
   }
   EXPECT_NE(readText(out / "summary.md").find("| rep | 2 |"), std::string::npos) << readText(out / "summary.md");
 
+  // The time split: every episode's stages measured, none negative, and together its total.
+  std::ifstream summary_file(out / "summary.json");
+  const nlohmann::json split = nlohmann::json::parse(summary_file)["timing"]["episode_split_s_mean"];
+  EXPECT_EQ(split["episodes"], 4) << split.dump();
+  double parts_s = 0;
+  for (const char* stage : {"setup", "physics", "rendering", "flow", "fit", "ranking", "other"}) {
+    ASSERT_TRUE(split.contains(stage)) << stage << " in " << split.dump();
+    EXPECT_GE(split[stage].get<double>(), 0.0) << stage;
+    parts_s += split[stage].get<double>();
+  }
+  for (const char* stage : {"physics", "rendering", "flow", "fit", "ranking"})
+    EXPECT_GT(split[stage].get<double>(), 0.0) << stage << " was never timed: " << split.dump();
+  EXPECT_NEAR(parts_s, split["total"].get<double>(), 1e-6 + 0.01 * split["total"].get<double>()) << split.dump();
+
   // -j 1 gives the same rows and figures as -j 2.
   const fs::path serial = scratch("serial");
   const CliRun s = cli(evalArgs(serial) + " -j 1");

@@ -48,7 +48,6 @@ TEST(TaskNodesBadInput, SelectDemoLearnedWithoutItsWeightFileNamesTheFile) {
   Rig rig(blankPool(), 0, false);
   expectNamesNodeAnd(errorOf(rig, R"(<SelectDemo name="pick" distance="learned" weights="no/such/selector.mlp"/>)"),
                      "pick", "weight file 'no/such/selector.mlp' not found");
-  expectNamesNodeAnd(errorOf(rig, R"(<SelectDemo name="pick" distance="learned"/>)"), "pick", "needs the port 'weights'");
 }
 
 TEST(TaskNodesBadInput, SelectDemoFilterThePoolCannotSatisfyNamesWhatIsMissing) {

@@ -1,5 +1,6 @@
 // What the evaluation's tests share: reading a result file, and the rows of steps.csv without
-// the wall time (the one column that may differ between two runs of the same episodes).
+// the wall times (the last two columns, the only ones that may differ between two runs of the
+// same episodes).
 #pragma once
 
 #include <filesystem>
@@ -19,7 +20,10 @@ inline std::string readText(const std::filesystem::path& file) {
 inline std::string rowsWithoutWallTime(const std::filesystem::path& dir) {
   std::istringstream in(readText(dir / "steps.csv"));
   std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  for (std::string line; std::getline(in, line);) {
+    const std::string without_step_wall = line.substr(0, line.rfind(','));
+    out += without_step_wall.substr(0, without_step_wall.rfind(',')) + "\n";
+  }
   return out;
 }
 

@@ -23,11 +23,15 @@ namespace servotree::nodes {
 /// The ports both selection nodes read, as written in the tree.
 struct RankingRequest {
   std::string distance = "reprojection";
-  std::string weights;                // MLP weight file, for distance "learned"
+  std::string weights;                // MLP weight file, for distance "learned"; empty: shippedWeightFile()
   std::vector<std::string> objects;   // empty: every object
   std::string part = "grasp";         // compared frame: the part's first frame
   std::vector<std::string> names;     // empty: every demo
 };
+
+/// The learned distance's trained weights as the repository ships them (models/selector.mlp;
+/// models/README.md says how they were made).
+std::filesystem::path shippedWeightFile();
 
 /// distance, weights, objects, part, demos (the rest of a node's ports are its own).
 bt::PortsList rankingPorts();

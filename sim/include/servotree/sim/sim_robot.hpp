@@ -47,6 +47,15 @@ class SimRobot : public robot::Robot {
   Eigen::Isometry3d T_tcp_cam() const;
   robot::CameraIntrinsics wristIntrinsics() const;
 
+  /// Wall time this robot has spent since it was made, for an episode's time split: advance()
+  /// (the arm's IK and the Bullet steps of each control period) and wrist rendering (GL draw,
+  /// read-back and depth noise).
+  struct TimeSpent {
+    double physics_s = 0;
+    double rendering_s = 0;
+  };
+  TimeSpent timeSpent() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
