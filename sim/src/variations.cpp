@@ -226,12 +226,31 @@ void distractors(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vect
   }
 }
 
-// A thin post fixed to the table between the home pose's wrist camera and one block (drawn, or
-// "block"), tall enough to stand in the camera's line of sight to the block's centre: from home
-// it hides the block's middle, and it stays in view while the camera closes in. 1 cm thick at
-// strength 0, 3 cm at 1. It stands 11.5 cm from the block centre (plus its radius), beyond the
-// hand's reach (10 cm) at any grasp yaw, and clear of the other blocks and the box; if the
-// straight line leaves no room, the first of +-15, +-30 degrees around it that does.
+// Smallest distance from a point to a polygon's outline (a segment when it has two points).
+double distanceToPolygon(const Polygon2& poly, const Eigen::Vector2d& x) {
+  double d = INFINITY;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d a = poly[i], e = poly[(i + 1) % poly.size()] - a;
+    const double t = std::clamp((x - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    d = std::min(d, (a + t * e - x).norm());
+  }
+  return d;
+}
+
+// A thin post fixed to the table, 1 cm thick at strength 0 and 3 cm at 1, where it leaves every
+// block graspable and the arm's way out of home free: at least 11.5 cm (plus its radius) from
+// every block centre and from the straight line each block is carried along to its hole (seen
+// from above), beyond the hand's reach (10 cm along the fingers) at any grasp yaw; 3 cm from
+// below the home TCP; clear of the box; at most 24 cm tall (6 cm below the home TCP).
+// Where the blocks leave room, it stands on the line of sight from the home pose's wrist camera
+// to a block (the block drawn, or "block", then the others), or beside it by up to 1.5 cm as
+// seen at the block, as tall as the line there plus 1 cm: from home it hides a strip of the block.
+// The wrist camera looks down steeply (38 cm up, 12-40 cm from the blocks), so only a tall post
+// hides a block, and a tall post must stay out of the hand's reach (a movable one standing
+// closer got in the hand's way: the expert failed on 2 of 9 blocks); on most layouts another
+// block is too close to every such line. There the post stands 15 cm tall at a drawn free
+// place in and around the blocks' area (5 cm around it, else 12 cm), hiding table and, from
+// closer views, parts of the blocks.
 void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<Eigen::Isometry3d>& blocks) {
   const int first = targetBlock(s, v, rng);
   PropSpec p;
@@ -244,30 +263,56 @@ void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<
   p.friction = 0.5;
   p.material.color = Eigen::Vector3d(0.45, 0.45, 0.47) * rng.uniform(0.8, 1.2);
   const double r = p.diameter_m / 2;
-  const Eigen::Isometry3d T_base_cam =
-      robot::gripperDownPose(s.home.p_tcp_m, s.home.yaw_rad) * wristCameraPose(s.wrist_camera);
-  const Eigen::Vector3d p_cam = T_base_cam.translation();
-  const double reach_m = 0.115 + r;
+  const Eigen::Vector3d p_cam =
+      (robot::gripperDownPose(s.home.p_tcp_m, s.home.yaw_rad) * wristCameraPose(s.wrist_camera)).translation();
+  const double reach_m = 0.115 + r, max_height_m = 0.24;
+  // Where the blocks are carried: from where each lies to its hole, in a straight line seen from above.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> carries;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const HoleSpec& hole = s.box.holes[s.holeIndex(s.blocks[b].hole)];
+    const Eigen::Vector2d p_hole = s.box.center_m + Eigen::Rotation2Dd(s.box.yaw_rad) * hole.center_m;
+    carries.emplace_back(blocks[b].translation().head<2>(), p_hole);
+  }
+  auto room = [&](const Eigen::Vector2d& xy) {
+    bool ok = distanceToBox(s.box, xy) > r + 0.03 && (xy - s.home.p_tcp_m.head<2>()).norm() > 0.03 + r;
+    for (const auto& T : blocks) ok = ok && (T.translation().head<2>() - xy).norm() >= reach_m;
+    for (const auto& [a, b] : carries) ok = ok && distanceToPolygon({a, b}, xy) >= reach_m;
+    for (const PropSpec& q : s.props) ok = ok && (q.T_base_prop.translation().head<2>() - xy).norm() > r + propRadius(q) + 0.02;
+    return ok;
+  };
+  auto place = [&](const Eigen::Vector2d& xy, double height_m) {
+    p.height_m = height_m;
+    p.T_base_prop = Eigen::Isometry3d::Identity();
+    p.T_base_prop.translation() = Eigen::Vector3d(xy.x(), xy.y(), height_m / 2);
+    s.props.push_back(p);
+  };
   for (int k = 0; k < static_cast<int>(blocks.size()); ++k) {
-    const int b = (first + k) % static_cast<int>(blocks.size());
-    const Eigen::Vector3d p_block = blocks[b].translation();
-    const Eigen::Vector2d towards = (p_cam.head<2>() - p_block.head<2>()).normalized();
-    for (double turn_deg : {0.0, 15.0, -15.0, 30.0, -30.0}) {
-      const Eigen::Vector2d xy = p_block.head<2>() + reach_m * (Eigen::Rotation2Dd(turn_deg * M_PI / 180) * towards);
-      bool ok = distanceToBox(s.box, xy) > r + 0.03;
-      for (const auto& T : blocks) ok = ok && (T.translation().head<2>() - xy).norm() >= reach_m - 1e-9;
-      for (const PropSpec& q : s.props) ok = ok && (q.T_base_prop.translation().head<2>() - xy).norm() > r + propRadius(q) + 0.02;
-      if (!ok) continue;
-      // The line of sight from the camera to the block's centre, where it passes the post.
-      const double along = (xy - p_block.head<2>()).norm() / (p_cam.head<2>() - p_block.head<2>()).norm();
-      p.height_m = std::max(0.05, p_block.z() + along * (p_cam.z() - p_block.z()) + 0.01);
-      p.T_base_prop = Eigen::Isometry3d::Identity();
-      p.T_base_prop.translation() = Eigen::Vector3d(xy.x(), xy.y(), p.height_m / 2);
-      s.props.push_back(p);
-      return;
+    const Eigen::Vector3d p_block = blocks[(first + k) % static_cast<int>(blocks.size())].translation();
+    const double range_m = (p_cam.head<2>() - p_block.head<2>()).norm();
+    const Eigen::Vector2d towards = (p_cam.head<2>() - p_block.head<2>()) / range_m;
+    const Eigen::Vector2d side(-towards.y(), towards.x());
+    for (double t = reach_m; t < range_m - 0.05; t += 0.005) {
+      const double height_m = p_block.z() + t / range_m * (p_cam.z() - p_block.z()) + 0.01;
+      if (height_m > max_height_m) break;
+      // Off the line by up to 1.5 cm at the block, seen from the camera: still over the block.
+      for (double offset : {0.0, 0.5, -0.5, 1.0, -1.0}) {
+        const Eigen::Vector2d xy = p_block.head<2>() + t * towards + offset * 0.015 * (1 - t / range_m) * side;
+        if (!room(xy)) continue;
+        place(xy, height_m);
+        return;
+      }
     }
   }
-  fail(s, "occluder", "no room for the post beside any block");
+  const PlacementSpec& area = s.placement;
+  for (int attempt = 0; attempt < 4000; ++attempt) {
+    const double widen_m = attempt < 2000 ? 0.05 : 0.12;  // further out only if nothing nearer is free
+    const Eigen::Vector2d xy(rng.uniform(area.x_range_m[0] - widen_m, area.x_range_m[1] + widen_m),
+                             rng.uniform(area.y_range_m[0] - widen_m, area.y_range_m[1] + widen_m));
+    if (!room(xy)) continue;
+    place(xy, 0.15);
+    return;
+  }
+  fail(s, "occluder", "no room for the post on the table");
 }
 
 // The camera is mounted off by strength x 6 mm along a drawn direction and turned by

@@ -48,8 +48,8 @@ TEST(Scene, BadFieldsAreNamedWithTheFile) {
   j["blocks"][1]["mass_kg"] = -1;
   EXPECT_EQ(errorOf(j), "bad.json: blocks[1].mass_kg: expected a number > 0, got -1");
   j = shippedJson();
-  j["box"]["holes"][2]["shape"] = "hexagon";
-  EXPECT_NE(errorOf(j).find("bad.json: box.holes[2].shape: unknown shape 'hexagon'"), std::string::npos);
+  j["box"]["holes"][2]["shape"] = "star";
+  EXPECT_NE(errorOf(j).find("bad.json: box.holes[2].shape: unknown shape 'star'"), std::string::npos);
   j = shippedJson();
   j["blocks"][0].erase("size_m");
   EXPECT_EQ(errorOf(j), "bad.json: blocks[0].size_m: missing");

@@ -145,29 +145,41 @@ TEST(Variations, DistractorsAreMovableBodiesThatFitNoHole) {
   }
 }
 
-TEST(Variations, TheOccluderIsAFixedPostInTheHomeViewOfTheBlock) {
-  for (std::uint64_t seed : {1000, 1001, 1002, 1003, 1004}) {
+TEST(Variations, TheOccluderIsAFixedPostInTheHomeView) {
+  for (std::uint64_t seed : {1000, 1001, 1002, 1029, 1031}) {
+    SCOPED_TRACE(seed);
     World world(varied("occluder", 1.0), seed);
     ASSERT_EQ(world.propCount(), 1);
     const PropSpec& post = world.scene().props[0];
     EXPECT_EQ(post.role, PropSpec::Role::kOccluder);
     EXPECT_EQ(post.mass_kg, 0);
     const RenderedImages view = homeView(world);
-    EXPECT_GT(cv::countNonZero(view.mask == kOccluderId), 50) << "seed " << seed << ": the post is not in view";
-    // A block dropped onto the post stays on top of it.
-    Eigen::Isometry3d T_drop = Eigen::Isometry3d::Identity();
-    T_drop.translation() = world.propPose(0).translation() + Eigen::Vector3d(0, 0, post.height_m / 2 + 0.03);
+    EXPECT_GT(cv::countNonZero(view.mask == kOccluderId), 100) << "the post is not in view";
+    // On these two layouts the post stands on a line of sight to a block: the block shows
+    // fewer pixels than in the nominal scene.
+    if (seed == 1029 || seed == 1031) {
+      World nominal(test::shippedScene("shape_sorting"), seed);
+      const RenderedImages base = homeView(nominal);
+      int most_hidden = 0;
+      for (int b = 0; b < world.blockCount(); ++b)
+        most_hidden = std::max(most_hidden, cv::countNonZero(base.mask == kFirstBlockId + b) -
+                                                cv::countNonZero(view.mask == kFirstBlockId + b));
+      EXPECT_GT(most_hidden, 20);
+    }
+    // A block dropped onto its top stays there: the post is a body, not a picture.
     World fresh(varied("occluder", 1.0), seed);
+    Eigen::Isometry3d T_drop = Eigen::Isometry3d::Identity();
+    T_drop.translation() = fresh.propPose(0).translation() + Eigen::Vector3d(0, 0, post.height_m / 2 + 0.025);
     fresh.placeBlock(1, T_drop);
     fresh.stepFor(0.3);
-    EXPECT_GT(fresh.blockPose(1).translation().z(), post.height_m) << "seed " << seed;
+    EXPECT_GT(fresh.blockPose(1).translation().z(), post.height_m);
   }
 }
 
 TEST(Variations, ObjectVariationsLeaveEveryBlockInsertableByTheExpert) {
   SimRobotOptions physics_only = test::noRender();
   for (const std::string& name : kObjects)
-    for (std::uint64_t seed : {1000, 1001, 1002}) {
+    for (std::uint64_t seed : {1000, 1001, 1002, 1004}) {
       const SceneSpec scene = varied(name, 1.0);
       for (const BlockSpec& b : scene.blocks) {
         World world(scene, seed);
