@@ -76,6 +76,8 @@ int runTree(const std::vector<std::string>& raw_args) {
   parser.option("--result", &sim.result, "FILE.json", "with --sim: write the verdict per block and the tree's status");
   parser.option("--flow", &sim.flow, "SPEC", "with --sim: the optical flow (default dis)");
   parser.option("--depth-noise", &sim.depth_noise, "off|d435", "with --sim: exact depth (off, the default) or D435-like noise");
+  parser.repeated("--vary", &sim.vary, "NAME[:STRENGTH]",
+                  "with --sim: a variation of the live scene, strength 0..1 (docs/robustness.md); repeatable");
   parser.flag("--quiet", &sim.quiet, "with --sim: no line per step");
   parser.flag("--features", &sim.features, "with --result: every step's candidates with all three distances (training data)");
   parser.flag("--log", &log, "print every status change to stderr");
@@ -98,8 +100,8 @@ int runTree(const std::vector<std::string>& raw_args) {
 
   const bool simulated = !sim.scene.empty();
   if (!simulated && (!seed_text.empty() || !sim.demos.empty() || !sim.fault.empty() || !sim.video.empty() ||
-                     !sim.result.empty())) {
-    std::cerr << "servotree run: --seed, --demos, --fault, --video and --result need --sim SCENE\n";
+                     !sim.result.empty() || !sim.vary.empty())) {
+    std::cerr << "servotree run: --seed, --demos, --fault, --video, --result and --vary need --sim SCENE\n";
     return kInvalidInput;
   }
   if (!seed_text.empty()) {
@@ -124,8 +126,12 @@ int runTree(const std::vector<std::string>& raw_args) {
     }
     factory = makeFactory(plugins, episode ? episode->context() : nullptr);
     const std::string id = loadTreeFile(*factory, file, tree_id);
-    // The shipped task trees read their selection distance from here; --set overrides it.
-    if (episode) blackboard->setAny("distance", bt::Any(std::string("reprojection")), bt::TypeInfo());
+    // The shipped task trees read their selection distance and the learned distance's weight
+    // file (empty: the shipped one) from here; --set overrides them.
+    if (episode) {
+      blackboard->setAny("distance", bt::Any(std::string("reprojection")), bt::TypeInfo());
+      blackboard->setAny("weights", bt::Any(std::string()), bt::TypeInfo());
+    }
     for (const auto& setting : settings) {
       std::string error;
       if (!applySetting(*blackboard, setting, error)) {

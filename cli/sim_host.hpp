@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "servotree/bt/status.hpp"
 #include "servotree/nodes/task_context.hpp"
@@ -23,6 +24,9 @@ struct SimRunOptions {
   std::string result;        ///< --result FILE.json
   std::string flow = "dis";  ///< --flow SPEC
   std::string depth_noise = "off";  ///< --depth-noise off|d435 (sim::parseDepthNoise)
+  /// --vary NAME[:STRENGTH]: variations of the live scene on top of the scene file's own
+  /// (sim::parseVariationOverlay); the default pool is still recorded without them.
+  std::vector<std::string> vary;
   bool quiet = false;        ///< no per-step lines
   /// --features: each step of --result also lists every candidate's three distances (the
   /// learned distance's inputs), for training it; costs one more ranking per selection.

@@ -16,6 +16,7 @@
 #include "recording_to_demo.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/recorder.hpp"
+#include "servotree/sim/variations.hpp"
 #include "sim_cli_util.hpp"
 
 namespace servotree::cli {
@@ -100,6 +101,13 @@ int runPool(const std::string& scene_name, const std::string& out, const std::st
   request.workers = static_cast<int>(workers);
   try {
     const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    // A pool's index does not record variations, so a rerun could not tell varied demos from
+    // nominal ones: pools are recorded in the nominal scene.
+    if (!scene.variations.empty()) {
+      std::cerr << "servotree record: " << scene.source << " has variations; a pool is recorded in the nominal scene "
+                << "(record one varied demo with --object and --seed)\n";
+      return kInvalidInput;
+    }
     if (!resolutionFor(scene, resolution, request.settings.width_px, request.settings.height_px)) {
       std::cerr << "servotree record: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
       return kInvalidInput;
@@ -142,6 +150,7 @@ int runRecord(const std::vector<std::string>& raw_args) {
     }
   }
   std::string scene_name = "shape_sorting", object, seed_text = "0", out, resolution, video, depth_noise = "off";
+  std::vector<std::string> vary;
   bool overwrite = false, keep_failed = false;
   PoolOptions pool_options;
   ArgParser parser("servotree record --object NAME --seed N --out DIR [options]\n"
@@ -164,6 +173,7 @@ int runRecord(const std::vector<std::string>& raw_args) {
   parser.option("--depth-noise", &depth_noise, "off|d435",
                 "depth as rendered (off, the default) or with the D435-like noise model (d435)");
   parser.option("--video", &video, "FILE.mp4", "also write a video: scene camera and wrist camera side by side");
+  parser.repeated("--vary", &vary, "NAME[:STRENGTH]", "one demo: a variation of the scene (docs/robustness.md)");
   parser.flag("--overwrite", &overwrite, "replace an existing demonstration folder");
   parser.flag("--keep-failed", &keep_failed, "save the episode even when the expert failed");
   parser.option("--seeds", &pool_options.seeds, "LIST", "pool: scene seeds, A-B, A,B,C or a mix (0-4,7)");
@@ -189,6 +199,7 @@ int runRecord(const std::vector<std::string>& raw_args) {
   if (given("--seeds") || given("--objects")) {
     const char* single_only = !object.empty()      ? "--object"
                               : seed_given         ? "--seed"
+                              : !vary.empty()      ? "--vary"
                               : !video.empty()     ? "--video"
                               : overwrite          ? "--overwrite"
                               : keep_failed        ? "--keep-failed"
@@ -224,7 +235,10 @@ int runRecord(const std::vector<std::string>& raw_args) {
     return kInvalidInput;
   }
   try {
-    const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    std::vector<sim::VariationSpec> overlays;
+    for (const std::string& v : vary) overlays.push_back(sim::parseVariationOverlay(v));
+    sim::overlayVariations(scene, overlays);
     scene.blockIndex(object);  // unknown object: SceneError listing the blocks
     resolutionFor(scene, resolution, width, height);
     sim::RecordOptions options;
@@ -266,6 +280,9 @@ int runRecord(const std::vector<std::string>& raw_args) {
     return rec.result.success ? kSuccess : kFailure;
   } catch (const sim::SceneError& e) {
     std::cerr << "servotree record: " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "servotree record: " << e.what() << "\n";  // a bad --vary
     return kInvalidInput;
   } catch (const sim::RenderError& e) {
     // No GL device is a set-up problem, not an expert failure.

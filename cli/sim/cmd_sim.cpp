@@ -3,6 +3,8 @@
 //   sim expert:   the scripted expert's success rate per block over a range of seeds (in the tower
 //                 scene, unstacking every block in one episode).
 #include <chrono>
+#include <cstdio>
+#include <optional>
 #include <iomanip>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
@@ -10,8 +12,11 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "servotree/sim/camera.hpp"
+#include "servotree/robot/pose.hpp"
 #include "servotree/sim/expert.hpp"
+#include "servotree/sim/ik.hpp"
 #include "servotree/sim/renderer.hpp"
+#include "servotree/sim/variations.hpp"
 #include "sim_cli_util.hpp"
 
 namespace servotree::cli {
@@ -19,12 +24,41 @@ namespace {
 
 const char* kSimUsage =
     "usage: servotree sim snapshot --scene NAME --seed N --out FILE.png [--resolution WxH] [--wrist]\n"
+    "                             [--vary NAME[:STRENGTH]]... [--beside-nominal] [--tcp X,Y,Z]\n"
     "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]... [--unstack|--separate]\n"
     "       servotree sim servo-check --object NAME [--trials N] [--seed N] [--flow SPEC] ...\n";
 
+// The picture of one world as it starts for a seed: the scene camera, or the wrist camera at
+// the home pose (what demo selection compares) or with the arm put at a gripper-down TCP
+// position; colour or the object-id mask.
+cv::Mat startPicture(const sim::SceneSpec& scene, std::uint64_t seed, bool wrist, bool mask, int width, int height,
+                     const std::optional<Eigen::Vector3d>& p_tcp_m, std::string& gl_renderer) {
+  sim::World world(scene, seed);
+  world.stepFor(0.25);  // let the blocks settle
+  if (p_tcp_m) {
+    const sim::IkResult ik =
+        sim::solveIk(robot::gripperDownPose(*p_tcp_m, scene.home.yaw_rad), world.jointPositions());
+    if (!ik.q) throw std::invalid_argument("--tcp: " + ik.message);
+    world.resetArm(*ik.q);
+  }
+  sim::Renderer renderer(world);
+  gl_renderer = renderer.glRenderer();
+  const sim::CameraView view = wrist ? sim::wristView(world.scene().wrist_camera, world.T_base_tcp(), width, height)
+                                     : sim::sceneView(world.scene(), width, height);
+  const sim::RenderedImages images = renderer.render(world, view);
+  if (!mask) return images.rgb;
+  cv::Mat scaled, rgb;
+  images.mask.convertTo(scaled, CV_8U, 12.0);
+  cv::applyColorMap(scaled, rgb, cv::COLORMAP_JET);
+  cv::cvtColor(rgb, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
 int snapshot(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", seed_text = "0", out, resolution;
-  bool wrist = false, mask = false;
+  std::vector<std::string> vary;
+  std::string tcp_text;
+  bool wrist = false, mask = false, beside_nominal = false;
   ArgParser parser("servotree sim snapshot --scene NAME --seed N --out FILE.png [options]",
                    "Renders one picture of a scene as it starts for a seed.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene name in sim/scenes or a scene file (default shape_sorting)");
@@ -34,6 +68,10 @@ int snapshot(const std::vector<std::string>& args) {
                 "image size (default 640x480; with --wrist the scene's wrist_camera size)");
   parser.flag("--wrist", &wrist, "the wrist camera instead of the scene camera");
   parser.flag("--mask", &mask, "write the object-id mask (ids scaled for viewing) instead of colour");
+  parser.repeated("--vary", &vary, "NAME[:STRENGTH]", "a variation on top of the scene's own (docs/robustness.md)");
+  parser.flag("--beside-nominal", &beside_nominal,
+              "the scene without its variations on the left, with them on the right (same seed)");
+  parser.option("--tcp", &tcp_text, "X,Y,Z", "with --wrist: the arm put (by IK) at this gripper-down TCP position, metres");
   if (auto exit_code = parser.parseOrExit(args, "servotree sim snapshot")) return *exit_code;
   std::uint64_t seed = 0;
   int width = 0, height = 0;
@@ -49,32 +87,44 @@ int snapshot(const std::vector<std::string>& args) {
     std::cerr << "servotree sim snapshot: --resolution '" << resolution << "' is not WxH with 16..4096 pixels\n";
     return kInvalidInput;
   }
+  std::optional<Eigen::Vector3d> p_tcp_m;
+  if (!tcp_text.empty()) {
+    Eigen::Vector3d p;
+    char c1 = 0, c2 = 0, rest = 0;
+    if (!wrist || std::sscanf(tcp_text.c_str(), "%lf%c%lf%c%lf%c", &p.x(), &c1, &p.y(), &c2, &p.z(), &rest) != 5 ||
+        c1 != ',' || c2 != ',') {
+      std::cerr << "servotree sim snapshot: --tcp '" << tcp_text << "' is not X,Y,Z in metres (with --wrist)\n";
+      return kInvalidInput;
+    }
+    p_tcp_m = p;
+  }
   try {
-    const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
+    std::vector<sim::VariationSpec> overlays;
+    for (const std::string& v : vary) overlays.push_back(sim::parseVariationOverlay(v));
+    sim::overlayVariations(scene, overlays);
     if (resolution.empty()) {
       width = wrist ? scene.wrist_camera.width_px : 640;
       height = wrist ? scene.wrist_camera.height_px : 480;
     }
-    sim::World world(scene, seed);
-    world.stepFor(0.25);  // let the blocks settle
-    sim::Renderer renderer(world);
-    const sim::CameraView view = wrist ? sim::wristView(scene.wrist_camera, world.T_base_tcp(), width, height)
-                                       : sim::sceneView(scene, width, height);
-    const sim::RenderedImages images = renderer.render(world, view);
-    if (mask) {
-      cv::Mat scaled;
-      images.mask.convertTo(scaled, CV_8U, 12.0);
-      cv::Mat rgb;
-      cv::applyColorMap(scaled, rgb, cv::COLORMAP_JET);
-      cv::cvtColor(rgb, rgb, cv::COLOR_BGR2RGB);
-      sim_util::writeRgb(out, rgb);
-    } else {
-      sim_util::writeRgb(out, images.rgb);
+    std::string gl;
+    cv::Mat picture = startPicture(scene, seed, wrist, mask, width, height, p_tcp_m, gl);
+    if (beside_nominal) {
+      const cv::Mat nominal = startPicture(sim::nominalScene(scene), seed, wrist, mask, width, height, p_tcp_m, gl);
+      const int gap = std::max(2, width / 64);
+      cv::Mat canvas(height, 2 * width + gap, CV_8UC3, cv::Scalar(255, 255, 255));
+      nominal.copyTo(canvas(cv::Rect(0, 0, width, height)));
+      picture.copyTo(canvas(cv::Rect(width + gap, 0, width, height)));
+      picture = canvas;
     }
-    std::cout << "wrote " << out << " (" << width << "x" << height << ", " << renderer.glRenderer() << ")\n";
+    sim_util::writeRgb(out, picture);
+    std::cout << "wrote " << out << " (" << picture.cols << "x" << picture.rows << ", " << gl << ")\n";
     return kSuccess;
   } catch (const sim::SceneError& e) {
     std::cerr << "servotree sim snapshot: " << e.what() << "\n";
+    return kInvalidInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "servotree sim snapshot: " << e.what() << "\n";  // a bad --vary
     return kInvalidInput;
   } catch (const sim::RenderError& e) {
     std::cerr << "servotree sim snapshot: " << e.what() << "\n";  // no GL device: the set-up, exit 2

@@ -18,6 +18,7 @@
 #include "servotree/servo/ranking.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
+#include "servotree/sim/variations.hpp"
 #include "servotree/sim/world.hpp"
 #include "sim_host.hpp"
 
@@ -74,7 +75,11 @@ class Episode : public SimEpisode {
  public:
   explicit Episode(const SimRunOptions& options) : options_(options) {
     scene_ = sim::loadScene(sim::resolveScenePath(options.scene));
-    const fs::path pool_dir = options.demos.empty() ? defaultPool(scene_) : fs::path(options.demos);
+    std::vector<sim::VariationSpec> overlays;
+    for (const std::string& v : options.vary) overlays.push_back(sim::parseVariationOverlay(v));  // exit 2
+    sim::overlayVariations(scene_, overlays);
+    // Demonstrations show the nominal scene: the default pool is recorded without variations.
+    const fs::path pool_dir = options.demos.empty() ? defaultPool(sim::nominalScene(scene_)) : fs::path(options.demos);
     if (!fs::is_directory(pool_dir))
       throw std::invalid_argument("--demos " + pool_dir.string() + ": no such folder (record one with "
                                   "servotree record --seeds 0-9 --objects all --out " + pool_dir.string() + ")");
@@ -92,6 +97,8 @@ class Episode : public SimEpisode {
     robot_options.image_width_px = context_->pool[0].demo.intrinsics.width;
     robot_options.image_height_px = context_->pool[0].demo.intrinsics.height;
     robot_options.depth_noise = sim::parseDepthNoise(options.depth_noise);  // std::invalid_argument: exit 2
+    if (robot_options.depth_noise.enabled && world_->scene().wrist_camera.image_noise.depth_d435)
+      throw std::invalid_argument("--depth-noise d435 and the depth_noise variation are the same noise: give one");
     robot_ = std::make_unique<sim::SimRobot>(*world_, robot_options);
     context_->robot = robot_.get();
     // Every report also goes to the step log the evaluation reads from --result.

@@ -12,7 +12,8 @@ if(TARGET servotree_servo)
 endif()
 # The record and sim subcommands, run as a user would.
 if(TARGET servotree AND TARGET servotree_servo)
-  servotree_add_test(test_sim_cli SOURCES test_sim_cli.cpp test_record_pool.cpp test_run_sim.cpp LIBS servotree_servo)
+  servotree_add_test(test_sim_cli SOURCES test_sim_cli.cpp test_record_pool.cpp test_run_sim.cpp test_variations_cli.cpp
+    LIBS servotree_servo)
   add_dependencies(test_sim_cli servotree)
   target_compile_definitions(test_sim_cli PRIVATE SERVOTREE_CLI="$<TARGET_FILE:servotree>")
 endif()
