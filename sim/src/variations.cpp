@@ -237,20 +237,21 @@ double distanceToPolygon(const Polygon2& poly, const Eigen::Vector2d& x) {
   return d;
 }
 
-// A thin post fixed to the table, 1 cm thick at strength 0 and 3 cm at 1, where it leaves every
-// block graspable and the arm's way out of home free: at least 11.5 cm (plus its radius) from
-// every block centre and from the straight line each block is carried along to its hole (seen
-// from above), beyond the hand's reach (10 cm along the fingers) at any grasp yaw; 3 cm from
-// below the home TCP; clear of the box; at most 24 cm tall (6 cm below the home TCP).
-// Where the blocks leave room, it stands on the line of sight from the home pose's wrist camera
-// to a block (the block drawn, or "block", then the others), or beside it by up to 1.5 cm as
-// seen at the block, as tall as the line there plus 1 cm: from home it hides a strip of the block.
-// The wrist camera looks down steeply (38 cm up, 12-40 cm from the blocks), so only a tall post
-// hides a block, and a tall post must stay out of the hand's reach (a movable one standing
-// closer got in the hand's way: the expert failed on 2 of 9 blocks); on most layouts another
-// block is too close to every such line. There the post stands 15 cm tall at a drawn free
-// place in and around the blocks' area (5 cm around it, else 12 cm), hiding table and, from
-// closer views, parts of the blocks.
+// A thin post fixed to the table, 1 cm thick at strength 0 and 3 cm at 1, where it cannot stop
+// the task: at least 11.5 cm (plus its radius) from every block centre and from the straight
+// line each block is carried along to its hole (seen from above), beyond the hand's reach (10 cm
+// along the fingers) at any grasp yaw; 3 cm below the fingertips wherever it is within that reach
+// of the way from home to 16 cm above a block; clear of the box; at most 24 cm tall (6 cm below
+// the home TCP). It stands, if that leaves room, on the line of sight from the home pose's wrist
+// camera to a block (the block drawn, or "block", then the others), or beside it by up to 1.5 cm
+// as seen at the block, as tall as the line there plus 1 cm, hiding a strip of the block from
+// home; else 15 cm tall at a drawn free place in and around the blocks' area (5 cm around it,
+// else 12 cm), in view from home. In the shipped scene the line of sight always falls within
+// the hand's reach of the way down (the camera rides 8 cm behind the fingers and looks down
+// steeply), so the post stands at a drawn place: docs/robustness.md says what that means.
+// With "within_reach" the post stands on such a line of sight with only the open fingers' room
+// (6 cm plus its radius) from every block centre and weighs 60 g: it hides part of a block, and
+// the hand may push or tip it over.
 void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<Eigen::Isometry3d>& blocks) {
   const int first = targetBlock(s, v, rng);
   PropSpec p;
@@ -259,13 +260,13 @@ void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<
   p.round = true;
   p.diameter_m = 0.01 + 0.02 * v.strength;
   p.footprint = regularPolygon(32, p.diameter_m / 2);
-  p.mass_kg = 0;
+  p.mass_kg = v.within_reach ? 0.06 : 0.0;
   p.friction = 0.5;
   p.material.color = Eigen::Vector3d(0.45, 0.45, 0.47) * rng.uniform(0.8, 1.2);
   const double r = p.diameter_m / 2;
   const Eigen::Vector3d p_cam =
       (robot::gripperDownPose(s.home.p_tcp_m, s.home.yaw_rad) * wristCameraPose(s.wrist_camera)).translation();
-  const double reach_m = 0.115 + r, max_height_m = 0.24;
+  const double reach_m = (v.within_reach ? kGraspRoom_m : 0.115) + r, max_height_m = 0.24;
   // Where the blocks are carried: from where each lies to its hole, in a straight line seen from above.
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> carries;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
@@ -273,17 +274,31 @@ void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<
     const Eigen::Vector2d p_hole = s.box.center_m + Eigen::Rotation2Dd(s.box.yaw_rad) * hole.center_m;
     carries.emplace_back(blocks[b].translation().head<2>(), p_hole);
   }
-  auto room = [&](const Eigen::Vector2d& xy) {
-    bool ok = distanceToBox(s.box, xy) > r + 0.03 && (xy - s.home.p_tcp_m.head<2>()).norm() > 0.03 + r;
+  // The way from home to 16 cm above each block (the expert's approach; a servo from home goes
+  // much the same way): within the hand's reach of it, the post's top stays 3 cm below the
+  // fingertips there.
+  auto clearOfApproaches = [&](const Eigen::Vector2d& xy, double height_m) {
+    const Eigen::Vector3d home = s.home.p_tcp_m;
+    for (const auto& T : blocks) {
+      const Eigen::Vector3d above = T.translation() + Eigen::Vector3d(0, 0, 0.16);
+      for (int k = 0; k <= 100; ++k) {
+        const Eigen::Vector3d p_tcp = home + (k / 100.0) * (above - home);
+        if ((p_tcp.head<2>() - xy).norm() < reach_m && height_m > p_tcp.z() - 0.03) return false;
+      }
+    }
+    return true;
+  };
+  auto room = [&](const Eigen::Vector2d& xy, double height_m) {
+    bool ok = distanceToBox(s.box, xy) > r + 0.03 && (v.within_reach || clearOfApproaches(xy, height_m));
     for (const auto& T : blocks) ok = ok && (T.translation().head<2>() - xy).norm() >= reach_m;
-    for (const auto& [a, b] : carries) ok = ok && distanceToPolygon({a, b}, xy) >= reach_m;
+    for (const auto& [a, b] : carries) ok = ok && (v.within_reach || distanceToPolygon({a, b}, xy) >= reach_m);
     for (const PropSpec& q : s.props) ok = ok && (q.T_base_prop.translation().head<2>() - xy).norm() > r + propRadius(q) + 0.02;
     return ok;
   };
   auto place = [&](const Eigen::Vector2d& xy, double height_m) {
     p.height_m = height_m;
     p.T_base_prop = Eigen::Isometry3d::Identity();
-    p.T_base_prop.translation() = Eigen::Vector3d(xy.x(), xy.y(), height_m / 2);
+    p.T_base_prop.translation() = Eigen::Vector3d(xy.x(), xy.y(), height_m / 2 + (p.mass_kg > 0 ? 0.0005 : 0.0));
     s.props.push_back(p);
   };
   for (int k = 0; k < static_cast<int>(blocks.size()); ++k) {
@@ -297,7 +312,7 @@ void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<
       // Off the line by up to 1.5 cm at the block, seen from the camera: still over the block.
       for (double offset : {0.0, 0.5, -0.5, 1.0, -1.0}) {
         const Eigen::Vector2d xy = p_block.head<2>() + t * towards + offset * 0.015 * (1 - t / range_m) * side;
-        if (!room(xy)) continue;
+        if (!room(xy, height_m)) continue;
         place(xy, height_m);
         return;
       }
@@ -308,7 +323,7 @@ void occluder(SceneSpec& s, const VariationSpec& v, Rng& rng, const std::vector<
     const double widen_m = attempt < 2000 ? 0.05 : 0.12;  // further out only if nothing nearer is free
     const Eigen::Vector2d xy(rng.uniform(area.x_range_m[0] - widen_m, area.x_range_m[1] + widen_m),
                              rng.uniform(area.y_range_m[0] - widen_m, area.y_range_m[1] + widen_m));
-    if (!room(xy)) continue;
+    if (!room(xy, 0.15)) continue;
     place(xy, 0.15);
     return;
   }
@@ -379,8 +394,14 @@ void overlayVariations(SceneSpec& scene, const std::vector<VariationSpec>& overl
     if (!o.block.empty()) scene.blockIndex(o.block);  // SceneError listing the blocks
     auto same = std::find_if(scene.variations.begin(), scene.variations.end(),
                              [&o](const VariationSpec& v) { return v.name == o.name; });
-    if (same != scene.variations.end()) *same = o;
-    else scene.variations.push_back(o);
+    if (same == scene.variations.end()) {
+      scene.variations.push_back(o);
+      continue;
+    }
+    // The file's own choices (block, within_reach) stay unless the overlay makes its own.
+    same->strength = o.strength;
+    if (!o.block.empty()) same->block = o.block;
+    same->within_reach = same->within_reach || o.within_reach;
   }
 }
 
@@ -431,12 +452,17 @@ std::vector<VariationSpec> readVariations(const Reader& r, const std::vector<Blo
     std::vector<const char*> known;
     if (kind->has_strength) known.push_back("strength");
     if (kind->takes_block) known.push_back("block");
+    if (item.key() == "occluder") known.push_back("within_reach");
     if (!kind->has_strength && v.has("strength")) v.fail("strength", item.key() + " has no strength");
     v.onlyOf(known);
     VariationSpec spec;
     spec.name = item.key();
     spec.strength = v.number("strength", 1.0, 0.0, 1.0);
     spec.block = v.text("block", "");
+    if (v.has("within_reach")) {
+      if (!v.raw("within_reach").is_boolean()) v.fail("within_reach", "expected true or false, got " + v.raw("within_reach").dump());
+      spec.within_reach = v.raw("within_reach").get<bool>();
+    }
     if (!spec.block.empty() &&
         std::none_of(blocks.begin(), blocks.end(), [&spec](const BlockSpec& b) { return b.name == spec.block; })) {
       std::string names;

@@ -146,26 +146,16 @@ TEST(Variations, DistractorsAreMovableBodiesThatFitNoHole) {
 }
 
 TEST(Variations, TheOccluderIsAFixedPostInTheHomeView) {
-  for (std::uint64_t seed : {1000, 1001, 1002, 1029, 1031}) {
+  for (std::uint64_t seed : {1000, 1001, 1002, 1003, 1004}) {
     SCOPED_TRACE(seed);
     World world(varied("occluder", 1.0), seed);
     ASSERT_EQ(world.propCount(), 1);
     const PropSpec& post = world.scene().props[0];
     EXPECT_EQ(post.role, PropSpec::Role::kOccluder);
     EXPECT_EQ(post.mass_kg, 0);
+    EXPECT_NEAR(post.diameter_m, 0.03, 1e-12);
     const RenderedImages view = homeView(world);
     EXPECT_GT(cv::countNonZero(view.mask == kOccluderId), 100) << "the post is not in view";
-    // On these two layouts the post stands on a line of sight to a block: the block shows
-    // fewer pixels than in the nominal scene.
-    if (seed == 1029 || seed == 1031) {
-      World nominal(test::shippedScene("shape_sorting"), seed);
-      const RenderedImages base = homeView(nominal);
-      int most_hidden = 0;
-      for (int b = 0; b < world.blockCount(); ++b)
-        most_hidden = std::max(most_hidden, cv::countNonZero(base.mask == kFirstBlockId + b) -
-                                                cv::countNonZero(view.mask == kFirstBlockId + b));
-      EXPECT_GT(most_hidden, 20);
-    }
     // A block dropped onto its top stays there: the post is a body, not a picture.
     World fresh(varied("occluder", 1.0), seed);
     Eigen::Isometry3d T_drop = Eigen::Isometry3d::Identity();
@@ -173,6 +163,29 @@ TEST(Variations, TheOccluderIsAFixedPostInTheHomeView) {
     fresh.placeBlock(1, T_drop);
     fresh.stepFor(0.3);
     EXPECT_GT(fresh.blockPose(1).translation().z(), post.height_m);
+  }
+}
+
+TEST(Variations, AnOccluderWithinReachHidesPartOfABlockFromHome) {
+  SceneSpec scene = test::shippedScene("shape_sorting");
+  VariationSpec v;
+  v.name = "occluder";
+  v.within_reach = true;
+  overlayVariations(scene, {v});
+  for (std::uint64_t seed : {1000, 1001, 1002, 1003, 1004}) {
+    SCOPED_TRACE(seed);
+    World world(scene, seed);
+    ASSERT_EQ(world.propCount(), 1);
+    EXPECT_GT(world.scene().props[0].mass_kg, 0) << "movable: the hand may push it";
+    const RenderedImages view = homeView(world);
+    EXPECT_NEAR(world.propPose(0).translation().z(), world.scene().props[0].height_m / 2, 1e-3) << "it stands";
+    World nominal(nominalScene(scene), seed);
+    const RenderedImages base = homeView(nominal);
+    int most_hidden = 0;
+    for (int b = 0; b < world.blockCount(); ++b)
+      most_hidden = std::max(most_hidden, cv::countNonZero(base.mask == kFirstBlockId + b) -
+                                              cv::countNonZero(view.mask == kFirstBlockId + b));
+    EXPECT_GT(most_hidden, 20);
   }
 }
 
@@ -277,6 +290,8 @@ TEST(Variations, BadSceneFieldsNameTheFileAndTheField) {
             "x.json: variations.light.strength: expected a number in [0, 1], got 2");
   EXPECT_EQ(message(R"({"depth_noise": {"strength": 0.5}})"),
             "x.json: variations.depth_noise.strength: depth_noise has no strength");
+  EXPECT_EQ(message(R"({"occluder": {"within_reach": 1}})"),
+            "x.json: variations.occluder.within_reach: expected true or false, got 1");
   EXPECT_EQ(message(R"({"occluder": {"block": "star"}})"),
             "x.json: variations.occluder.block: no block named 'star' (blocks: square, circle, triangle)");
   EXPECT_EQ(message(R"({"light": {}})"), "(accepted)");

@@ -129,6 +129,9 @@ struct VariationSpec {
   std::string name;        ///< same_colour, recolour, distractors, ... (variationNames())
   double strength = 1.0;   ///< in [0, 1]; 0 is the nominal scene; ignored by those without one
   std::string block;       ///< same_colour, unseen_block, occluder: which block (empty: drawn)
+  /// occluder only: stand on the home camera's line of sight to a block, 6 cm from its centre,
+  /// movable (the hand may push or tip it), instead of out of the hand's reach.
+  bool within_reach = false;
 };
 
 /// An object on the table that is not a block: a distractor or an occluder, added by the

@@ -31,7 +31,8 @@ bool variationIsAppearance(const std::string& name);
 /// has none.
 VariationSpec parseVariationOverlay(const std::string& text);
 
-/// Adds each overlay to the scene's variations, replacing one of the same name.
+/// Adds each overlay to the scene's variations; one the scene already has takes the overlay's
+/// strength (and its block, when it names one) and keeps its other fields.
 void overlayVariations(SceneSpec& scene, const std::vector<VariationSpec>& overlays);
 
 /// The scene as the variations make it for `seed` (each drawn from its own stream of the seed,
