@@ -24,15 +24,15 @@ namespace {
 
 const char* kSimUsage =
     "usage: servotree sim snapshot --scene NAME --seed N --out FILE.png [--resolution WxH] [--wrist]\n"
-    "                             [--vary NAME[:STRENGTH]]... [--beside-nominal] [--tcp X,Y,Z]\n"
+    "                             [--vary NAME[:STRENGTH]]... [--beside-nominal] [--tcp X,Y,Z] [--mask|--depth]\n"
     "       servotree sim expert [--scene NAME] [--seeds N] [--first-seed S] [--object NAME]... [--unstack|--separate]\n"
     "       servotree sim servo-check --object NAME [--trials N] [--seed N] [--flow SPEC] ...\n";
 
 // The picture of one world as it starts for a seed: the scene camera, or the wrist camera at
 // the home pose (what demo selection compares) or with the arm put at a gripper-down TCP
 // position; colour or the object-id mask.
-cv::Mat startPicture(const sim::SceneSpec& scene, std::uint64_t seed, bool wrist, bool mask, int width, int height,
-                     const std::optional<Eigen::Vector3d>& p_tcp_m, std::string& gl_renderer) {
+cv::Mat startPicture(const sim::SceneSpec& scene, std::uint64_t seed, bool wrist, bool mask, bool depth, int width,
+                     int height, const std::optional<Eigen::Vector3d>& p_tcp_m, std::string& gl_renderer) {
   sim::World world(scene, seed);
   world.stepFor(0.25);  // let the blocks settle
   if (p_tcp_m) {
@@ -46,6 +46,14 @@ cv::Mat startPicture(const sim::SceneSpec& scene, std::uint64_t seed, bool wrist
   const sim::CameraView view = wrist ? sim::wristView(world.scene().wrist_camera, world.T_base_tcp(), width, height)
                                      : sim::sceneView(world.scene(), width, height);
   const sim::RenderedImages images = renderer.render(world, view);
+  if (depth) {
+    // 0.1 m white to 0.6 m black; no reading (0) red, so dropouts show.
+    cv::Mat gray, rgb;
+    images.depth_m.convertTo(gray, CV_8U, -255.0 / 0.5, 255.0 * 0.6 / 0.5);
+    cv::cvtColor(gray, rgb, cv::COLOR_GRAY2RGB);
+    rgb.setTo(cv::Scalar(220, 30, 30), images.depth_m <= 0);
+    return rgb;
+  }
   if (!mask) return images.rgb;
   cv::Mat scaled, rgb;
   images.mask.convertTo(scaled, CV_8U, 12.0);
@@ -58,7 +66,7 @@ int snapshot(const std::vector<std::string>& args) {
   std::string scene_name = "shape_sorting", seed_text = "0", out, resolution;
   std::vector<std::string> vary;
   std::string tcp_text;
-  bool wrist = false, mask = false, beside_nominal = false;
+  bool wrist = false, mask = false, depth = false, beside_nominal = false;
   ArgParser parser("servotree sim snapshot --scene NAME --seed N --out FILE.png [options]",
                    "Renders one picture of a scene as it starts for a seed.");
   parser.option("--scene", &scene_name, "NAME|FILE", "scene name in sim/scenes or a scene file (default shape_sorting)");
@@ -68,6 +76,7 @@ int snapshot(const std::vector<std::string>& args) {
                 "image size (default 640x480; with --wrist the scene's wrist_camera size)");
   parser.flag("--wrist", &wrist, "the wrist camera instead of the scene camera");
   parser.flag("--mask", &mask, "write the object-id mask (ids scaled for viewing) instead of colour");
+  parser.flag("--depth", &depth, "write the depth (0.1 m white to 0.6 m black, no reading red) instead of colour");
   parser.repeated("--vary", &vary, "NAME[:STRENGTH]", "a variation on top of the scene's own (docs/robustness.md)");
   parser.flag("--beside-nominal", &beside_nominal,
               "the scene without its variations on the left, with them on the right (same seed)");
@@ -108,9 +117,9 @@ int snapshot(const std::vector<std::string>& args) {
       height = wrist ? scene.wrist_camera.height_px : 480;
     }
     std::string gl;
-    cv::Mat picture = startPicture(scene, seed, wrist, mask, width, height, p_tcp_m, gl);
+    cv::Mat picture = startPicture(scene, seed, wrist, mask, depth, width, height, p_tcp_m, gl);
     if (beside_nominal) {
-      const cv::Mat nominal = startPicture(sim::nominalScene(scene), seed, wrist, mask, width, height, p_tcp_m, gl);
+      const cv::Mat nominal = startPicture(sim::nominalScene(scene), seed, wrist, mask, depth, width, height, p_tcp_m, gl);
       const int gap = std::max(2, width / 64);
       cv::Mat canvas(height, 2 * width + gap, CV_8UC3, cv::Scalar(255, 255, 255));
       nominal.copyTo(canvas(cv::Rect(0, 0, width, height)));

@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# Robustness (issue 13, docs/robustness.md): FlowControl-C (trees/shape_sorting.xml) and the
+# FlowControl baseline (trees/flowcontrol.xml) under each variation of the live scene and each
+# strength, with the demonstrations recorded in the nominal scene (every block of scenes 0-9),
+# for two optical flows. One evaluation folder per (variation, strength, tree, flow) under
+# $RESULTS/robustness/runs, then $RESULTS/robustness/table.md (success on the first block and on
+# all blocks with 95 % Wilson intervals, next to the nominal scene, and the failure causes) and
+# $RESULTS/robustness/success.png (success against strength).
+#
+# Besides common.sh's settings (SERVOTREE, RESULTS, JOBS, SEEDS; here SEEDS defaults to
+# 1000-1049, 50 scenes x 3 blocks):
+#   VARIATIONS  the variations (default: all of them; docs/robustness.md lists them); NAME+FIELD
+#               also sets a true/false field of the variation, e.g. occluder+within_reach
+#   STRENGTHS   the strengths of those that have one (default "0.25 0.5 1")
+#   FLOWS       the optical flows (default "dis farneback")
+#   TREES       NAME=FILE pairs, FILE under trees/ (default both trees above)
+#   DEMOS       a demonstration pool to use instead of recording $RESULTS/pools/shape_sorting-0-9
+# A rerun resumes: finished evaluations and episodes are kept.
+set -euo pipefail
+SEEDS="${SEEDS:-1000-1049}"
+source "$(dirname "$0")/common.sh"
+VARIATIONS="${VARIATIONS:-same_colour recolour texture light unseen_block distractors occluder occluder+within_reach depth_noise rgb_noise blur mounting}"
+STRENGTHS="${STRENGTHS:-0.25 0.5 1}"
+FLOWS="${FLOWS:-dis farneback}"
+TREES="${TREES:-flowcontrol_c=shape_sorting.xml flowcontrol=flowcontrol.xml}"
+demos="${DEMOS:-$(pool shape_sorting 0-9 shape_sorting-0-9)}"
+out="$RESULTS/robustness"
+mkdir -p "$out/scenes" "$out/runs" "$out/plots"
+
+# Whether a variation has a strength: the ones without take none (servotree says which).
+has_strength() {
+  case "${1%%+*}" in same_colour | unseen_block | depth_noise) return 1 ;; *) return 0 ;; esac
+}
+
+# The conditions: "nominal 0" first, then "VARIATION STRENGTH" ("-" for none). Each is a scene
+# file on top of the shipped scene, so every episode of an evaluation is the same condition.
+conditions=("nominal 0")
+for v in $VARIATIONS; do
+  if has_strength "$v"; then
+    for s in $STRENGTHS; do conditions+=("$v $s"); done
+  else
+    conditions+=("$v -")
+  fi
+done
+
+scene_for() {  # VARIATION[+FIELD] STRENGTH -> scene file
+  local v="$1" s="$2" file fields=()
+  if [ "$v" = nominal ]; then echo shape_sorting; return; fi
+  file="$out/scenes/$v-$s.json"
+  [ "$s" = - ] || fields+=("\"strength\": $s")
+  [ "$v" = "${v%%+*}" ] || fields+=("\"${v#*+}\": true")
+  local IFS=,
+  printf '{"base": "shape_sorting", "variations": {"%s": {%s}}}\n' "${v%%+*}" "${fields[*]}" > "$file"
+  echo "$file"
+}
+
+for condition in "${conditions[@]}"; do
+  read -r v s <<< "$condition"
+  scene=$(scene_for "$v" "$s")
+  for tree in $TREES; do
+    for flow in $FLOWS; do
+      run="$out/runs/${v}_${s}_${tree%%=*}_${flow}"
+      timed robustness "$SERVOTREE" eval --tree "$ROOT/trees/${tree#*=}" --scene "$scene" --seeds "$SEEDS" \
+        --demos "$demos" --out "$run" --flow "$flow" -j "$JOBS" > "$run.out"
+    done
+  done
+done
+
+# The table: one row per condition, tree and flow, from each evaluation's summary.json.
+pct() { jq -r "$1 | \"\\(.successes)/\\(.episodes) (\\(.rate * 100 | round) %, \\(.wilson95_low * 100 | round)-\\(.wilson95_high * 100 | round))\"" "$2"; }
+causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | sort_by(-.value) | map("\(.key) \(.value)") | join(", ")' "$1"; }
+{
+  echo "# Robustness: success under each variation"
+  echo
+  echo "Seeds $SEEDS, demos $(basename "$demos") (nominal scenes 0-9), written by scripts/experiments/robustness.sh"
+  echo "at $(git -C "$ROOT" rev-parse --short HEAD) on $(date -u +%F). First block and all blocks: successes/episodes (rate, 95 % Wilson interval)."
+  echo
+  echo "| variation | strength | tree | flow | first block | all blocks | first block vs nominal | failure causes (steps) |"
+  echo "|---|---|---|---|---|---|---|---|"
+  for condition in "${conditions[@]}"; do
+    read -r v s <<< "$condition"
+    for tree in $TREES; do
+      for flow in $FLOWS; do
+        summary="$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json"
+        nominal="$out/runs/nominal_0_${tree%%=*}_${flow}/summary.json"
+        [ -f "$summary" ] || continue
+        delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
+          '(($a[0].variants[0].first_block.rate - $b[0].variants[0].first_block.rate) * 100 | round) as $d | if $d > 0 then "+\($d) pt" else "\($d) pt" end')
+        echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $delta | $(causes "$summary") |"
+      done
+    done
+  done
+} > "$out/table.md"
+
+# Success against strength: one panel per variation with a strength, one line per tree and flow,
+# strength 0 being the nominal scene.
+plotted=()
+for v in $VARIATIONS; do
+  has_strength "$v" || continue
+  plotted+=("$v")
+  for tree in $TREES; do
+    for flow in $FLOWS; do
+      dat="$out/plots/${v}_${tree%%=*}_${flow}.dat"
+      : > "$dat"
+      for s in 0 $STRENGTHS; do
+        if [ "$s" = 0 ]; then summary="$out/runs/nominal_0_${tree%%=*}_${flow}/summary.json"
+        else summary="$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json"; fi
+        [ -f "$summary" ] || continue
+        jq -r --arg s "$s" '.variants[0] | "\($s) \(.first_block.rate) \(.first_block.wilson95_low) \(.first_block.wilson95_high) \(.all_blocks.rate)"' "$summary" >> "$dat"
+      done
+    done
+  done
+done
+if [ ${#plotted[@]} -gt 0 ]; then
+  cols=$(( ${#plotted[@]} < 4 ? ${#plotted[@]} : 4 ))
+  rows=$(( (${#plotted[@]} + cols - 1) / cols ))
+  {
+    echo "set terminal pngcairo noenhanced size $((cols * 360 + 120)),$((rows * 300 + 40)) font ',9'"
+    echo "set output '$out/success.png'"
+    echo "set multiplot layout $rows,$cols title 'first-block success (95 % Wilson) against strength, 0 = nominal'"
+    echo "set xrange [-0.05:1.05]; set yrange [0:1.05]; set key bottom left; set grid"
+    for v in "${plotted[@]}"; do
+      echo "set title '$v'"
+      line="plot"
+      sep=""
+      for tree in $TREES; do
+        for flow in $FLOWS; do
+          line+="$sep '$out/plots/${v}_${tree%%=*}_${flow}.dat' using 1:2:3:4 with yerrorlines title '${tree%%=*} ${flow}'"
+          sep=","
+        done
+      done
+      echo "$line"
+    done
+    echo "unset multiplot"
+  } > "$out/plots/success.gp"
+  gnuplot "$out/plots/success.gp"
+fi
+echo "wrote $out/table.md and $out/success.png" >&2
