@@ -50,4 +50,10 @@ TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
   ASSERT_EQ(circles.tickOnce(), bt::NodeStatus::SUCCESS);
   EXPECT_EQ(circles.rootBlackboard()->get<std::string>("demo"), "circle_0");
   EXPECT_GT(circles.rootBlackboard()->get<double>("score"), score);
+
+  // The learned distance with no weight file given reads the shipped one, which also picks the
+  // square: the only demo whose block is in view.
+  bt::Tree learned = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo name="learned" distance="learned"/>)"));
+  ASSERT_EQ(learned.tickOnce(), bt::NodeStatus::SUCCESS) << rig.events.back().message;
+  EXPECT_EQ(learned.rootBlackboard()->get<std::string>("demo"), "square_0");
 }
