@@ -13,7 +13,9 @@
 #include "eval_config.hpp"
 #include "eval_report.hpp"
 #include "eval_runner.hpp"
+#include "servotree/sim/camera.hpp"
 #include "servotree/sim/scene.hpp"
+#include "servotree/sim/variations.hpp"
 #include "tree_loading.hpp"
 
 namespace servotree::cli {
@@ -127,7 +129,8 @@ int report(const fs::path& dir, const EvalConfig& config) {
 
 int runEval(const std::vector<std::string>& raw_args) {
   std::string tree, tree_id, scene, seeds_text, demos, out, fault, jobs_text = "1", shard_text = "1/1", flow = "dis";
-  std::vector<std::string> sets, variant_texts;
+  std::string depth_noise = "off";
+  std::vector<std::string> sets, variant_texts, vary;
   bool config_features = false;
   ArgParser parser("servotree eval --tree TREE.xml --scene SCENE --seeds A-B --demos POOL --out DIR [options]\n"
                    "       servotree eval merge DIR... --out DIR",
@@ -145,6 +148,9 @@ int runEval(const std::vector<std::string>& raw_args) {
   parser.repeated("--variant", &variant_texts, "NAME:K=V,...", "a named set of blackboard values (repeatable)");
   parser.option("--fault", &fault, "drop:p=P,...", "forced drops during the carry, seeded per episode");
   parser.option("--flow", &flow, "SPEC", "the optical flow (default dis)");
+  parser.option("--depth-noise", &depth_noise, "off|d435", "exact depth (off, the default) or D435-like noise");
+  parser.repeated("--vary", &vary, "NAME[:STRENGTH]",
+                  "a variation of every live scene, strength 0..1 (docs/robustness.md); repeatable");
   parser.flag("--features", &config_features, "also write training.csv: the followed candidate's distances and the step's success");
   parser.option("--jobs", &jobs_text, "N", "worker processes, also -j N (default 1; results do not depend on it)");
   parser.option("--shard", &shard_text, "I/N", "run the I-th of N shards of the episodes (merge them with eval merge)");
@@ -170,6 +176,14 @@ int runEval(const std::vector<std::string>& raw_args) {
   } catch (const std::exception& e) {
     return invalid("--scene " + scene + ": " + e.what());
   }
+  try {
+    (void)sim::parseDepthNoise(depth_noise);
+    for (const std::string& v : vary) (void)sim::parseVariationOverlay(v);
+  } catch (const std::exception& e) {
+    return invalid(e.what());
+  }
+  config.depth_noise = depth_noise;
+  config.vary = vary;
   config.fault = fault;
   config.flow = flow;
   config.features = config_features;

@@ -139,6 +139,7 @@ nlohmann::json EvalConfig::toJson() const {
   return {{"format", "servotree-eval 1"}, {"tree", tree},       {"tree_id", tree_id},   {"tree_hash", tree_hash},
           {"scene", scene},               {"seeds", seeds},     {"demos", demos},       {"sets", sets},
           {"variants", variants_json},    {"fault", fault},     {"flow", flow}, {"features", features},
+          {"depth_noise", depth_noise},   {"vary", vary},
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
@@ -157,6 +158,9 @@ EvalConfig EvalConfig::fromJson(const nlohmann::json& j) {
     c.fault = j.at("fault");
     c.flow = j.at("flow");
     c.features = j.value("features", false);
+    // Configurations written before these options existed ran nominal scenes with exact depth.
+    c.depth_noise = j.value("depth_noise", "off");
+    c.vary = j.value("vary", std::vector<std::string>{});
     c.shard = {j.at("shard").at("index"), j.at("shard").at("count")};
     return c;
   } catch (const nlohmann::json::exception& e) {

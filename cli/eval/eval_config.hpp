@@ -33,6 +33,8 @@ struct EvalConfig {
   std::vector<Variant> variants;  ///< never empty: one variant "default" when none was given
   std::string fault;
   std::string flow = "dis";
+  std::string depth_noise = "off";  ///< run --depth-noise
+  std::vector<std::string> vary;    ///< run --vary NAME[:STRENGTH], in order
   bool features = false;  ///< --features: rows carry every candidate's distances; training.csv is written
   Shard shard;
 

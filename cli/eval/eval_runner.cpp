@@ -37,6 +37,8 @@ std::vector<std::string> childArguments(const EvalConfig& config, const RunOptio
   if (!config.demos.empty()) args.insert(args.end(), {"--demos", config.demos});
   if (!config.fault.empty()) args.insert(args.end(), {"--fault", config.fault});
   if (config.features) args.push_back("--features");
+  if (config.depth_noise != "off") args.insert(args.end(), {"--depth-noise", config.depth_noise});
+  for (const std::string& v : config.vary) args.insert(args.end(), {"--vary", v});
   for (const std::string& s : config.sets) args.insert(args.end(), {"--set", s});
   for (const std::string& s : config.variants[std::size_t(variant)].sets) args.insert(args.end(), {"--set", s});
   return args;

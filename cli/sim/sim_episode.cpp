@@ -2,6 +2,7 @@
 // the simulated Panda handed to the task nodes, the demonstration pool (the default one is
 // recorded once into a cache folder), a video if asked, and the simulator's verdict per block
 // once the tree has ended. The nodes never see this file's ground truth; it only scores the run.
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "../eval/episode_steps.hpp"
 #include "record_pool.hpp"
 #include "servotree/servo/ranking.hpp"
+#include "servotree/servo/stage_clock.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/variations.hpp"
@@ -74,6 +76,7 @@ struct BlockWatch {
 class Episode : public SimEpisode {
  public:
   explicit Episode(const SimRunOptions& options) : options_(options) {
+    servo::resetStageTimes();
     scene_ = sim::loadScene(sim::resolveScenePath(options.scene));
     std::vector<sim::VariationSpec> overlays;
     for (const std::string& v : options.vary) overlays.push_back(sim::parseVariationOverlay(v));  // exit 2
@@ -116,6 +119,7 @@ class Episode : public SimEpisode {
                   cv::Size(480 + 360, 360));
       if (!video_.isOpened()) throw std::invalid_argument("--video " + options.video + ": cannot open for writing");
     }
+    setup_s_ = secondsSince(started_);
   }
 
   nodes::TaskContextPtr context() override { return context_; }
@@ -155,7 +159,8 @@ class Episode : public SimEpisode {
     }
     std::cout << " (" << inserted << "/" << world_->blockCount() << " inserted, " << std::fixed << std::setprecision(1)
               << world_->time() << " s simulated)" << std::defaultfloat << "\n";
-    json << "\n  },\n  \"inserted\": " << inserted << ",\n  \"steps\": " << steps_->finish().dump() << "\n}\n";
+    json << "\n  },\n  \"inserted\": " << inserted << ",\n  \"time_split_s\": " << timeSplit().dump()
+         << ",\n  \"steps\": " << steps_->finish().dump() << "\n}\n";
     if (options_.result.empty()) return true;
     std::ofstream out(options_.result);
     out << json.str();
@@ -168,6 +173,22 @@ class Episode : public SimEpisode {
   }
 
  private:
+  using Clock = std::chrono::steady_clock;
+  static double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+  // Where the episode's wall time went. The stages do not overlap; "other" is the rest (the
+  // tree and its nodes, the servo's own arithmetic, the final settling and judging). With
+  // --features the extra rankings count as ranking, their renders as rendering.
+  nlohmann::json timeSplit() const {
+    const double total_s = secondsSince(started_);
+    const sim::SimRobot::TimeSpent robot = robot_->timeSpent();
+    const servo::StageTimes servo = servo::stageTimes();
+    const double known_s = setup_s_ + robot.physics_s + robot.rendering_s + servo.flow_s + servo.fit_s + servo.ranking_s;
+    return {{"total", total_s},          {"setup", setup_s_},    {"physics", robot.physics_s},
+            {"rendering", robot.rendering_s}, {"flow", servo.flow_s}, {"fit", servo.fit_s},
+            {"ranking", servo.ranking_s}, {"other", std::max(0.0, total_s - known_s)}};
+  }
+
   // Every candidate's three distances at this selection, as the learned distance takes them
   // (servo::learnedInputs): ranked once more with the learned distance, which computes all
   // three, on the view the selection just saw (the robot has not moved since). The network is
@@ -209,6 +230,8 @@ class Episode : public SimEpisode {
   }
 
   SimRunOptions options_;
+  Clock::time_point started_ = Clock::now();  // the episode was made: the constructor body runs after
+  double setup_s_ = 0;  // loading the scene and the pool, making the world and the robot
   sim::SceneSpec scene_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::SimRobot> robot_;

@@ -195,11 +195,15 @@ TEST(Eval, MergeRefusesShardsOfDifferentEvaluations) {
   EXPECT_NE(m.output.find("another evaluation"), std::string::npos) << m.output;
   EXPECT_NE(m.output.find("seeds"), std::string::npos) << m.output;
 
-  // An output folder holding another evaluation is refused before anything runs.
+  // An output folder holding another evaluation is refused before anything runs; a variation
+  // of the live scenes makes another evaluation too.
   const CliRun other = cli(evalArgs(a, "3-4") + " --shard 1/2");
   EXPECT_EQ(other.status, 2) << other.output;
   EXPECT_NE(other.output.find("holds the results of another evaluation"), std::string::npos) << other.output;
   EXPECT_NE(other.output.find("seeds"), std::string::npos) << other.output;
+  const CliRun varied = cli(evalArgs(a, "3") + " --shard 1/2 --vary light");
+  EXPECT_EQ(varied.status, 2) << varied.output;
+  EXPECT_NE(varied.output.find("vary"), std::string::npos) << varied.output;
 }
 
 TEST(Eval, BadInputIsExitStatusTwoWithTheReason) {
@@ -219,6 +223,13 @@ TEST(Eval, BadInputIsExitStatusTwoWithTheReason) {
                           "' --out '" + out.string() + "'");
   EXPECT_EQ(tree.status, 2) << tree.output;
   EXPECT_NE(tree.output.find("/nonexistent/tree.xml"), std::string::npos) << tree.output;
+
+  const CliRun vary = cli(evalArgs(out) + " --vary recolur:0.5");
+  EXPECT_EQ(vary.status, 2) << vary.output;
+  EXPECT_NE(vary.output.find("recolur"), std::string::npos) << vary.output;
+  const CliRun noise = cli(evalArgs(out) + " --depth-noise loud");
+  EXPECT_EQ(noise.status, 2) << noise.output;
+  EXPECT_NE(noise.output.find("loud"), std::string::npos) << noise.output;
 
   const CliRun shard = cli(evalArgs(out) + " --shard 3/2");
   EXPECT_EQ(shard.status, 2) << shard.output;
