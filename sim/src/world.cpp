@@ -198,6 +198,24 @@ struct World::Impl {
     return s;
   }
 
+  // A body that moves freely (a block, a distractor): no bounce, a little damping, and never
+  // asleep, since sleeping would make results depend on history. The caller owns and adds it.
+  btRigidBody* newMovableBody(btCollisionShape* shape, const Eigen::Isometry3d& T, double mass_kg, double friction) {
+    btVector3 inertia(0, 0, 0);
+    shape->calculateLocalInertia(mass_kg, inertia);
+    auto* ms = new btDefaultMotionState(bt(T));
+    motion_states.emplace_back(ms);
+    btRigidBody::btRigidBodyConstructionInfo info(mass_kg, ms, shape, inertia);
+    info.m_friction = friction;
+    info.m_rollingFriction = 0.0;
+    info.m_restitution = 0.0;
+    info.m_linearDamping = 0.05;
+    info.m_angularDamping = 0.05;
+    auto* body = new btRigidBody(info);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    return body;
+  }
+
   btRigidBody* addStatic(btCollisionShape* shape, const Eigen::Isometry3d& T, double friction) {
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
     info.m_startWorldTransform = bt(T);
@@ -332,19 +350,7 @@ struct World::Impl {
     for (std::size_t i = 0; i < scene.blocks.size(); ++i) {
       const BlockSpec& b = scene.blocks[i];
       MeshSpec mesh;
-      btCollisionShape* shape = blockShape(b, mesh);
-      btVector3 inertia(0, 0, 0);
-      shape->calculateLocalInertia(b.mass_kg, inertia);
-      auto* ms = new btDefaultMotionState(bt(poses[i]));
-      motion_states.emplace_back(ms);
-      btRigidBody::btRigidBodyConstructionInfo info(b.mass_kg, ms, shape, inertia);
-      info.m_friction = b.friction;
-      info.m_rollingFriction = 0.0;
-      info.m_restitution = 0.0;
-      info.m_linearDamping = 0.05;
-      info.m_angularDamping = 0.05;
-      auto* body = new btRigidBody(info);
-      body->setActivationState(DISABLE_DEACTIVATION);  // sleeping would make results depend on history
+      btRigidBody* body = newMovableBody(blockShape(b, mesh), poses[i], b.mass_kg, b.friction);
       blocks.emplace_back(body);
       world->addRigidBody(body, kGroupBlock, kGroupStatic | kGroupBlock | kGroupArm);
       addVisual(1 + static_cast<int>(i), Eigen::Isometry3d::Identity(), mesh, b.material, kFirstBlockId + static_cast<int>(i));
@@ -377,17 +383,7 @@ struct World::Impl {
       if (p.mass_kg <= 0) {
         body = addStatic(shape, p.T_base_prop, p.friction);
       } else {
-        btVector3 inertia(0, 0, 0);
-        shape->calculateLocalInertia(p.mass_kg, inertia);
-        auto* ms = new btDefaultMotionState(bt(p.T_base_prop));
-        motion_states.emplace_back(ms);
-        btRigidBody::btRigidBodyConstructionInfo info(p.mass_kg, ms, shape, inertia);
-        info.m_friction = p.friction;
-        info.m_restitution = 0.0;
-        info.m_linearDamping = 0.05;
-        info.m_angularDamping = 0.05;
-        body = new btRigidBody(info);
-        body->setActivationState(DISABLE_DEACTIVATION);
+        body = newMovableBody(shape, p.T_base_prop, p.mass_kg, p.friction);
         movable_props.emplace_back(body);
         world->addRigidBody(body, kGroupBlock, kGroupStatic | kGroupBlock | kGroupArm);
       }
