@@ -215,6 +215,7 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
   gp << "# Drawn by servotree eval; rerun with: gnuplot plots/plots.gp (in the evaluation folder)\n"
      << "set terminal pngcairo size 800,480 font 'sans,11'\n"
      << "set termoption noenhanced\nset datafile missing 'NaN'\nset key outside right top\nset grid ytics\n"
+     << "set xtics rotate by -25 offset -1,0\n"  // variant names side by side would overlap
      << "set output 'success.png'\nset title 'Success per variant (95 % Wilson interval)'\n"
      << "set ylabel 'success (%)'\nset yrange [0:105]\nset style data histogram\n"
      << "set style histogram errorbars gap 2 lw 1.5\nset style fill solid 0.7 border -1\nset boxwidth 0.9\n"
@@ -223,7 +224,7 @@ std::string writePlots(const fs::path& dir, const nlohmann::json& summary) {
      << "set yrange [0:*]\nset style histogram rowstacked\nset boxwidth 0.6\n"
      << "plot for [c=2:" << kCauses.size() + 1 << "] 'plots/failures.dat' using c:xtic(1) title columnhead(c)\n"
      << "set output 'servo_steps.png'\nset title 'Mean servo steps per step index'\nset style data linespoints\n"
-     << "set xlabel 'step'\nset ylabel 'servo steps'\nset xtics 1\nset yrange [0:*]\n"
+     << "set xtics norotate offset 0,0\nset xlabel 'step'\nset ylabel 'servo steps'\nset xtics 1\nset yrange [0:*]\n"
      << "plot for [c=2:" << variants + 1 << "] 'plots/servo_steps.dat' using 1:c title columnhead(c) lw 2 pt 7\n";
   gp.close();
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
@@ -317,10 +318,9 @@ nlohmann::json meanTimeSplit(const std::vector<nlohmann::json>& episodes) {
   std::map<std::string, double> sum;
   long count = 0;
   for (const nlohmann::json& e : episodes) {
-    const nlohmann::json* split = e.contains("result") ? &e["result"] : nullptr;
-    if (!split || !split->contains("time_split_s")) continue;
+    if (!e.contains("result") || !e["result"].contains("time_split_s")) continue;
     ++count;
-    for (const auto& [stage, seconds] : (*split)["time_split_s"].items()) sum[stage] += seconds.get<double>();
+    for (const auto& [stage, seconds] : e["result"]["time_split_s"].items()) sum[stage] += seconds.get<double>();
   }
   nlohmann::json mean = {{"episodes", count}};
   for (const auto& [stage, seconds] : sum) mean[stage] = seconds / double(count);
