@@ -13,10 +13,7 @@ PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const servo::De
   r.block_move = live.move;
   sim::World& world = *live.world;
   if (params.fault) world.setFault(*params.fault);
-  sim::SimRobotOptions options;
-  options.image_width_px = demo.intrinsics.width;
-  options.image_height_px = demo.intrinsics.height;
-  sim::SimRobot robot(world, options);
+  sim::SimRobot robot(world, demoSizedRobot(demo));
 
   bool carrying = false;
   for (const std::string& part : parts) {

@@ -28,6 +28,13 @@ robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, i
   return report;
 }
 
+sim::SimRobotOptions demoSizedRobot(const servo::Demonstration& demo) {
+  sim::SimRobotOptions options;
+  options.image_width_px = demo.intrinsics.width;
+  options.image_height_px = demo.intrinsics.height;
+  return options;
+}
+
 TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo, std::size_t frame,
                           const std::string& object, const TrialOffset& offset, servo::OpticalFlow& flow,
                           const TrialParams& params, const LiveSceneSpec& live_spec,
@@ -38,10 +45,7 @@ TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstratio
   r.live_seed = live.seed;
   r.block_move = live.move;
   sim::World& world = *live.world;
-  sim::SimRobotOptions options;
-  options.image_width_px = demo.intrinsics.width;
-  options.image_height_px = demo.intrinsics.height;
-  sim::SimRobot robot(world, options);
+  sim::SimRobot robot(world, demoSizedRobot(demo));
 
   const Eigen::Isometry3d T_demo = live.motion * demo.frames.at(frame).T_base_tcp;
   Eigen::Isometry3d T_start = T_demo;

@@ -235,10 +235,7 @@ int runRecord(const std::vector<std::string>& raw_args) {
     return kInvalidInput;
   }
   try {
-    sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
-    std::vector<sim::VariationSpec> overlays;
-    for (const std::string& v : vary) overlays.push_back(sim::parseVariationOverlay(v));
-    sim::overlayVariations(scene, overlays);
+    sim::SceneSpec scene = sim::loadVariedScene(scene_name, vary);
     scene.blockIndex(object);  // unknown object: SceneError listing the blocks
     resolutionFor(scene, resolution, width, height);
     sim::RecordOptions options;

@@ -108,10 +108,7 @@ int snapshot(const std::vector<std::string>& args) {
     p_tcp_m = p;
   }
   try {
-    sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(scene_name));
-    std::vector<sim::VariationSpec> overlays;
-    for (const std::string& v : vary) overlays.push_back(sim::parseVariationOverlay(v));
-    sim::overlayVariations(scene, overlays);
+    sim::SceneSpec scene = sim::loadVariedScene(scene_name, vary);
     if (resolution.empty()) {
       width = wrist ? scene.wrist_camera.width_px : 640;
       height = wrist ? scene.wrist_camera.height_px : 480;

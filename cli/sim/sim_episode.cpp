@@ -77,10 +77,7 @@ class Episode : public SimEpisode {
  public:
   explicit Episode(const SimRunOptions& options) : options_(options) {
     servo::resetStageTimes();
-    scene_ = sim::loadScene(sim::resolveScenePath(options.scene));
-    std::vector<sim::VariationSpec> overlays;
-    for (const std::string& v : options.vary) overlays.push_back(sim::parseVariationOverlay(v));  // exit 2
-    sim::overlayVariations(scene_, overlays);
+    scene_ = sim::loadVariedScene(options.scene, options.vary);  // a bad --vary: exit 2
     // Demonstrations show the nominal scene: the default pool is recorded without variations.
     const fs::path pool_dir = options.demos.empty() ? defaultPool(sim::nominalScene(scene_)) : fs::path(options.demos);
     if (!fs::is_directory(pool_dir))

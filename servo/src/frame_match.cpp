@@ -134,11 +134,13 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   // Lost: the check confirms too little, or what it confirms is another surface (the table
   // where the demo saw the block: consistent flow, wrong colours).
   const double plain_error = followedColourError(demo, live_rgb, plain.flow, plain.valid);
+  plain.followed_colour_error = plain_error;
   if (!plain.consistency_dropped && plain_error <= params.lost_colour_error) return plain;
   const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params, true);
   if (!where) return plain;
   DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
   const double located_error = followedColourError(demo, live_rgb, located.flow, located.valid);
+  located.followed_colour_error = located_error;
   const bool located_lost = located.consistency_dropped || located_error > params.lost_colour_error;
   return !located_lost || located_error < plain_error ? located : plain;
 }
@@ -160,6 +162,7 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
   m.flow_valid = std::move(f.valid);
   m.consistency_dropped = f.consistency_dropped;
   m.located = f.located;
+  m.followed_colour_error = f.followed_colour_error;
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();

@@ -168,9 +168,13 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
         match.flow = f.flow;
         match.flow_valid = f.valid;
         match.consistency_dropped = f.consistency_dropped;
+        match.followed_colour_error = f.followed_colour_error;
       }
-      all_lost = all_lost && (match.consistency_dropped ||
-                              followedColourError(target, live.rgb, match.flow, match.flow_valid) > match_params.lost_colour_error);
+      // The match measured the followed colours when it had to decide whether its flow was lost.
+      const double colour_error = match.followed_colour_error
+                                      ? *match.followed_colour_error
+                                      : followedColourError(target, live.rgb, match.flow, match.flow_valid);
+      all_lost = all_lost && (match.consistency_dropped || colour_error > match_params.lost_colour_error);
       if (needs_fit) {
         c.point_quality = pointQualityDistance(match, params.outlier_m);
         c.colour_quality = colourQualityDistance(match, params.outlier_m);

@@ -405,6 +405,14 @@ void overlayVariations(SceneSpec& scene, const std::vector<VariationSpec>& overl
   }
 }
 
+SceneSpec loadVariedScene(const std::string& name_or_path, const std::vector<std::string>& vary) {
+  SceneSpec scene = loadScene(resolveScenePath(name_or_path));
+  std::vector<VariationSpec> overlays;
+  for (const std::string& text : vary) overlays.push_back(parseVariationOverlay(text));
+  overlayVariations(scene, overlays);
+  return scene;
+}
+
 SceneSpec nominalScene(const SceneSpec& scene) {
   SceneSpec s = scene;
   s.variations.clear();

@@ -81,6 +81,10 @@ inline double yawDifferenceDeg(const Eigen::Isometry3d& a, const Eigen::Isometry
 /// Advances until the last command is reached, blocked or faulted (or the period limit).
 robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, int& periods);
 
+/// The options of a trial's robot: its wrist camera renders at the demonstration's image size,
+/// so live and demo frames are compared pixel for pixel.
+sim::SimRobotOptions demoSizedRobot(const servo::Demonstration& demo);
+
 /// One trial in a fresh live world (makeLiveScene: the demo's scene, or another seed with the
 /// block moved). The TCP is commanded (never placed) to the displaced start, then servoed:
 /// observe -> KeyframeServo::step -> command the goal -> advance until reached, until the servo

@@ -59,6 +59,7 @@ struct FrameMatch {
   cv::Mat flow_valid;  // consistency mask, empty when not checked or dropped
   bool consistency_dropped = false;  // checked, but it confirmed too little (consistency_min_fraction)
   std::optional<ObjectLocation> located;  // the object location the flow started from, if any
+  std::optional<double> followed_colour_error;  // followedColourError of this flow, when the match measured it
   Correspondences correspondences;      // camera-frame points and colours
   Eigen::Matrix3Xd points_demo_tcp;     // the same points in the demo TCP frame
   Eigen::Matrix3Xd points_live_tcp;     // and in the live TCP frame
@@ -83,6 +84,7 @@ struct DemoLiveFlow {
   cv::Mat valid;  // CV_8UC1 consistency mask, or empty
   bool consistency_dropped = false;
   std::optional<ObjectLocation> located;  // the object location applied first, if one was
+  std::optional<double> followed_colour_error;  // followedColourError of this flow, when it was measured
 };
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params);

@@ -35,6 +35,11 @@ VariationSpec parseVariationOverlay(const std::string& text);
 /// strength (and its block, when it names one) and keeps its other fields.
 void overlayVariations(SceneSpec& scene, const std::vector<VariationSpec>& overlays);
 
+/// The scene `name_or_path` (resolveScenePath) with every `--vary` text parsed and overlaid,
+/// as `record`, `run` and `sim snapshot` read their scene. Throws what loadScene and
+/// parseVariationOverlay throw.
+SceneSpec loadVariedScene(const std::string& name_or_path, const std::vector<std::string>& vary);
+
 /// The scene as the variations make it for `seed` (each drawn from its own stream of the seed,
 /// so adding one variation does not change another's draw, and the block layout is the
 /// nominal one): materials, lights, background, the camera's noise and mounting error, an
