@@ -15,6 +15,7 @@
 #   FLOWS       the optical flows (default "dis farneback")
 #   TREES       NAME=FILE pairs, FILE under trees/ (default both trees above)
 #   DEMOS       a demonstration pool to use instead of recording $RESULTS/pools/shape_sorting-0-9
+#   TABLE_ONLY  1: run nothing, only write the table and the plot from the finished evaluations
 # A rerun resumes: finished evaluations and episodes are kept.
 set -euo pipefail
 SEEDS="${SEEDS:-1000-1049}"
@@ -23,7 +24,8 @@ VARIATIONS="${VARIATIONS:-same_colour recolour texture light unseen_block distra
 STRENGTHS="${STRENGTHS:-0.25 0.5 1}"
 FLOWS="${FLOWS:-dis farneback}"
 TREES="${TREES:-flowcontrol_c=shape_sorting.xml flowcontrol=flowcontrol.xml}"
-demos="${DEMOS:-$(pool shape_sorting 0-9 shape_sorting-0-9)}"
+if [ "${TABLE_ONLY:-0}" = 1 ]; then demos="${DEMOS:-$RESULTS/pools/shape_sorting-0-9}"
+else demos="${DEMOS:-$(pool shape_sorting 0-9 shape_sorting-0-9)}"; fi
 out="$RESULTS/robustness"
 mkdir -p "$out/scenes" "$out/runs" "$out/plots"
 
@@ -55,6 +57,7 @@ scene_for() {  # VARIATION[+FIELD] STRENGTH -> scene file
 }
 
 for condition in "${conditions[@]}"; do
+  [ "${TABLE_ONLY:-0}" = 1 ] && break
   read -r v s <<< "$condition"
   scene=$(scene_for "$v" "$s")
   for tree in $TREES; do
@@ -84,7 +87,8 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
         summary="$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json"
         nominal="$out/runs/nominal_0_${tree%%=*}_${flow}/summary.json"
         [ -f "$summary" ] || continue
-        delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
+        delta=-
+        [ -f "$nominal" ] && delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
           '(($a[0].variants[0].first_block.rate - $b[0].variants[0].first_block.rate) * 100 | round) as $d | if $d > 0 then "+\($d) pt" else "\($d) pt" end')
         echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $delta | $(causes "$summary") |"
       done
