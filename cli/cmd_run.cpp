@@ -76,6 +76,8 @@ int runTree(const std::vector<std::string>& raw_args) {
   parser.option("--result", &sim.result, "FILE.json", "with --sim: write the verdict per block and the tree's status");
   parser.option("--flow", &sim.flow, "SPEC", "with --sim: the optical flow (default dis)");
   parser.option("--depth-noise", &sim.depth_noise, "off|d435", "with --sim: exact depth (off, the default) or D435-like noise");
+  parser.option("--colour-balance", &sim.colour_balance, "off|grey_world",
+                "with --sim: balance the live colours to each demo view's before matching (default off)");
   parser.repeated("--vary", &sim.vary, "NAME[:STRENGTH]",
                   "with --sim: a variation of the live scene, strength 0..1 (docs/robustness.md); repeatable");
   parser.flag("--quiet", &sim.quiet, "with --sim: no line per step");

@@ -24,6 +24,7 @@ struct SimRunOptions {
   std::string result;        ///< --result FILE.json
   std::string flow = "dis";  ///< --flow SPEC
   std::string depth_noise = "off";  ///< --depth-noise off|d435 (sim::parseDepthNoise)
+  std::string colour_balance = "off";  ///< --colour-balance off|grey_world (servo::parseColourBalance)
   /// --vary NAME[:STRENGTH]: variations of the live scene on top of the scene file's own
   /// (sim::parseVariationOverlay); the default pool is still recorded without them.
   std::vector<std::string> vary;

@@ -13,6 +13,7 @@
 #include "eval_config.hpp"
 #include "eval_report.hpp"
 #include "eval_runner.hpp"
+#include "servotree/servo/colour_balance.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/scene.hpp"
 #include "servotree/sim/variations.hpp"
@@ -129,7 +130,7 @@ int report(const fs::path& dir, const EvalConfig& config) {
 
 int runEval(const std::vector<std::string>& raw_args) {
   std::string tree, tree_id, scene, seeds_text, demos, out, fault, jobs_text = "1", shard_text = "1/1", flow = "dis";
-  std::string depth_noise = "off";
+  std::string depth_noise = "off", colour_balance = "off";
   std::vector<std::string> sets, variant_texts, vary;
   bool config_features = false;
   ArgParser parser("servotree eval --tree TREE.xml --scene SCENE --seeds A-B --demos POOL --out DIR [options]\n"
@@ -149,6 +150,8 @@ int runEval(const std::vector<std::string>& raw_args) {
   parser.option("--fault", &fault, "drop:p=P,...", "forced drops during the carry, seeded per episode");
   parser.option("--flow", &flow, "SPEC", "the optical flow (default dis)");
   parser.option("--depth-noise", &depth_noise, "off|d435", "exact depth (off, the default) or D435-like noise");
+  parser.option("--colour-balance", &colour_balance, "off|grey_world",
+                "balance the live colours to each demo view's before matching (default off)");
   parser.repeated("--vary", &vary, "NAME[:STRENGTH]",
                   "a variation of every live scene, strength 0..1 (docs/robustness.md); repeatable");
   parser.flag("--features", &config_features, "also write training.csv: the followed candidate's distances and the step's success");
@@ -178,11 +181,13 @@ int runEval(const std::vector<std::string>& raw_args) {
   }
   try {
     (void)sim::parseDepthNoise(depth_noise);
+    (void)servo::parseColourBalance(colour_balance);
     for (const std::string& v : vary) (void)sim::parseVariationOverlay(v);
   } catch (const std::exception& e) {
     return invalid(e.what());
   }
   config.depth_noise = depth_noise;
+  config.colour_balance = colour_balance;
   config.vary = vary;
   config.fault = fault;
   config.flow = flow;

@@ -139,7 +139,7 @@ nlohmann::json EvalConfig::toJson() const {
   return {{"format", "servotree-eval 1"}, {"tree", tree},       {"tree_id", tree_id},   {"tree_hash", tree_hash},
           {"scene", scene},               {"seeds", seeds},     {"demos", demos},       {"sets", sets},
           {"variants", variants_json},    {"fault", fault},     {"flow", flow}, {"features", features},
-          {"depth_noise", depth_noise},   {"vary", vary},
+          {"depth_noise", depth_noise},   {"vary", vary},       {"colour_balance", colour_balance},
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
@@ -160,6 +160,7 @@ EvalConfig EvalConfig::fromJson(const nlohmann::json& j) {
     c.features = j.value("features", false);
     // Configurations written before these options existed ran nominal scenes with exact depth.
     c.depth_noise = j.value("depth_noise", "off");
+    c.colour_balance = j.value("colour_balance", "off");
     c.vary = j.value("vary", std::vector<std::string>{});
     c.shard = {j.at("shard").at("index"), j.at("shard").at("count")};
     return c;

@@ -34,6 +34,7 @@ struct EvalConfig {
   std::string fault;
   std::string flow = "dis";
   std::string depth_noise = "off";  ///< run --depth-noise
+  std::string colour_balance = "off";  ///< run --colour-balance
   std::vector<std::string> vary;    ///< run --vary NAME[:STRENGTH], in order
   bool features = false;  ///< --features: rows carry every candidate's distances; training.csv is written
   Shard shard;

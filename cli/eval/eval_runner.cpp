@@ -38,6 +38,7 @@ std::vector<std::string> childArguments(const EvalConfig& config, const RunOptio
   if (!config.fault.empty()) args.insert(args.end(), {"--fault", config.fault});
   if (config.features) args.push_back("--features");
   if (config.depth_noise != "off") args.insert(args.end(), {"--depth-noise", config.depth_noise});
+  if (config.colour_balance != "off") args.insert(args.end(), {"--colour-balance", config.colour_balance});
   for (const std::string& v : config.vary) args.insert(args.end(), {"--vary", v});
   for (const std::string& s : config.sets) args.insert(args.end(), {"--set", s});
   for (const std::string& s : config.variants[std::size_t(variant)].sets) args.insert(args.end(), {"--set", s});

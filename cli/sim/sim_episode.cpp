@@ -18,6 +18,7 @@
 #include "record_pool.hpp"
 #include "servotree/servo/ranking.hpp"
 #include "servotree/servo/stage_clock.hpp"
+#include "servotree/servo/colour_balance.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/variations.hpp"
@@ -86,6 +87,9 @@ class Episode : public SimEpisode {
     context_ = std::make_shared<nodes::TaskContext>();
     context_->pool = servo::DemoSet::load(pool_dir);
     context_->flow = servo::makeOpticalFlow(options.flow);
+    const bool balance = servo::parseColourBalance(options.colour_balance);  // std::invalid_argument: exit 2
+    context_->selection.match.balance_colours = balance;
+    context_->sequence.servo.match.balance_colours = balance;
     context_->seed = options.seed;
     world_ = std::make_unique<sim::World>(scene_, options.seed);
     if (!options.fault.empty()) {

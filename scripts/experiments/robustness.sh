@@ -12,7 +12,8 @@
 #   VARIATIONS  the variations (default: all of them; docs/robustness.md lists them); NAME+FIELD
 #               also sets a true/false field of the variation, e.g. occluder+within_reach
 #   STRENGTHS   the strengths of those that have one (default "0.25 0.5 1")
-#   FLOWS       the optical flows (default "dis farneback")
+#   FLOWS       the optical flows (default "dis farneback"); FLOW+balance also balances the live
+#               colours to the demos' (eval --colour-balance grey_world), e.g. dis+balance
 #   TREES       NAME=FILE pairs, FILE under trees/ (default both trees above)
 #   DEMOS       a demonstration pool to use instead of recording $RESULTS/pools/shape_sorting-0-9
 #   TABLE_ONLY  1: run nothing, only write the table and the plot from the finished evaluations
@@ -63,8 +64,10 @@ for condition in "${conditions[@]}"; do
   for tree in $TREES; do
     for flow in $FLOWS; do
       run="$out/runs/${v}_${s}_${tree%%=*}_${flow}"
+      balance=()
+      [ "$flow" = "${flow%+balance}" ] || balance=(--colour-balance grey_world)
       timed robustness "$SERVOTREE" eval --tree "$ROOT/trees/${tree#*=}" --scene "$scene" --seeds "$SEEDS" \
-        --demos "$demos" --out "$run" --flow "$flow" -j "$JOBS" > "$run.out"
+        --demos "$demos" --out "$run" --flow "${flow%+balance}" "${balance[@]}" -j "$JOBS" > "$run.out"
     done
   done
 done

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "servotree/servo/colour_balance.hpp"
 #include "servotree/servo/flow_image.hpp"
 
 namespace servotree::servo {
@@ -145,14 +146,16 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   return !located_lost || located_error < plain_error ? located : plain;
 }
 
-FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
+FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
                       const MatchParams& params) {
-  const RgbdView live_view = rgbdView(live);
-  checkRgbdView(live_view, "live observation");
-  if (live.rgb.size() != demo.view.rgb.size())
-    throw std::invalid_argument("live observation is " + std::to_string(live.rgb.cols) + "x" +
-                                std::to_string(live.rgb.rows) + " but " + demo.label + " is " +
+  checkRgbdView(rgbdView(observed), "live observation");
+  if (observed.rgb.size() != demo.view.rgb.size())
+    throw std::invalid_argument("live observation is " + std::to_string(observed.rgb.cols) + "x" +
+                                std::to_string(observed.rgb.rows) + " but " + demo.label + " is " +
                                 std::to_string(demo.view.rgb.cols) + "x" + std::to_string(demo.view.rgb.rows));
+  const bool balance = params.balance_colours && !demo.view.rgb.empty();
+  const Observation live = balance ? balancedTo(observed, demo.view.rgb) : observed;
+  const RgbdView live_view = rgbdView(live);
   FrameMatch m;
   const cv::Mat live_gray = flowInputGray(live.rgb);
   const cv::Mat demo_gray =

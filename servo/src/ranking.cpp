@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "servotree/servo/colour_balance.hpp"
 #include "servotree/servo/flow_image.hpp"
 #include "servotree/servo/stage_clock.hpp"
 
@@ -160,11 +161,15 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
         continue;
       }
       const DemoKeyframe target = demos.target(i, c.frame);
+      // Balanced to each candidate's own view: every demo was recorded in its own light.
+      const bool balance = match_params.balance_colours && !target.view.rgb.empty();
+      const Observation seen = balance ? balancedTo(live, target.view.rgb) : live;
       FrameMatch match;
       if (needs_fit) {
-        match = matchFrame(target, live, flow, match_params);
+        match = matchFrame(target, live, flow, match_params);  // balances by itself
       } else {
-        const DemoLiveFlow f = demoToLiveFlow(target, target.gray, live.rgb, live_gray, flow, match_params);
+        const cv::Mat seen_gray = balance ? flowInputGray(seen.rgb) : live_gray;
+        const DemoLiveFlow f = demoToLiveFlow(target, target.gray, seen.rgb, seen_gray, flow, match_params);
         match.flow = f.flow;
         match.flow_valid = f.valid;
         match.consistency_dropped = f.consistency_dropped;
@@ -173,14 +178,14 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
       // The match measured the followed colours when it had to decide whether its flow was lost.
       const double colour_error = match.followed_colour_error
                                       ? *match.followed_colour_error
-                                      : followedColourError(target, live.rgb, match.flow, match.flow_valid);
+                                      : followedColourError(target, seen.rgb, match.flow, match.flow_valid);
       all_lost = all_lost && (match.consistency_dropped || colour_error > match_params.lost_colour_error);
       if (needs_fit) {
         c.point_quality = pointQualityDistance(match, params.outlier_m);
         c.colour_quality = colourQualityDistance(match, params.outlier_m);
       }
       if (needs_reprojection)
-        c.reprojection = reprojectionDistance(target, live, match.flow, params.keep_diagnostics ? &c.reprojection_image : nullptr);
+        c.reprojection = reprojectionDistance(target, seen, match.flow, params.keep_diagnostics ? &c.reprojection_image : nullptr);
       switch (params.distance) {
         case DistanceKind::PointQuality:
           c.score = c.point_quality.value;

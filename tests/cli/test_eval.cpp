@@ -204,6 +204,9 @@ TEST(Eval, MergeRefusesShardsOfDifferentEvaluations) {
   const CliRun varied = cli(evalArgs(a, "3") + " --shard 1/2 --vary light");
   EXPECT_EQ(varied.status, 2) << varied.output;
   EXPECT_NE(varied.output.find("vary"), std::string::npos) << varied.output;
+  const CliRun balanced = cli(evalArgs(a, "3") + " --shard 1/2 --colour-balance grey_world");
+  EXPECT_EQ(balanced.status, 2) << balanced.output;
+  EXPECT_NE(balanced.output.find("colour_balance"), std::string::npos) << balanced.output;
 }
 
 TEST(Eval, BadInputIsExitStatusTwoWithTheReason) {
@@ -230,6 +233,9 @@ TEST(Eval, BadInputIsExitStatusTwoWithTheReason) {
   const CliRun noise = cli(evalArgs(out) + " --depth-noise loud");
   EXPECT_EQ(noise.status, 2) << noise.output;
   EXPECT_NE(noise.output.find("loud"), std::string::npos) << noise.output;
+  const CliRun balance = cli(evalArgs(out) + " --colour-balance gray");
+  EXPECT_EQ(balance.status, 2) << balance.output;
+  EXPECT_NE(balance.output.find("expected off or grey_world"), std::string::npos) << balance.output;
 
   const CliRun shard = cli(evalArgs(out) + " --shard 3/2");
   EXPECT_EQ(shard.status, 2) << shard.output;

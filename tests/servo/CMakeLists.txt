@@ -11,6 +11,7 @@ servotree_add_test(servo_tests
     test_geometry.cpp
     test_rigid_fit.cpp
     test_servo_controller.cpp
+    test_colour_balance.cpp
     test_keyframes.cpp
     test_sequence_tracker.cpp
     test_selection.cpp

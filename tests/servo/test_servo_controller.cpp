@@ -220,6 +220,47 @@ TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
   EXPECT_TRUE(g.T_base_tcp_goal);
 }
 
+// The live camera under a dimmer, bluer light than the demo's: every colour is scaled per channel.
+Observation underOtherLight(Observation live) {
+  cv::Mat dim;
+  cv::multiply(live.rgb, cv::Scalar(0.45, 0.55, 0.8), dim, 1.0, CV_8UC3);
+  live.rgb = dim;
+  return live;
+}
+
+TEST_F(ServoClosedLoop, OtherLightIsRefusedUnlessTheColoursAreBalanced) {
+  const Eigen::Isometry3d start = gripperDown(0.015, -0.01, 0.29, 0.2 + 8 * kDeg);
+  world_.T_base_tcp = start;
+  KeyframeServo plain(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  const ServoStep refused = plain.step(underOtherLight(world_.observe()));
+  EXPECT_EQ(refused.status, ServoStatus::FitFailed) << refused.reason;
+
+  ServoParams params;
+  params.match.balance_colours = true;
+  KeyframeServo balanced(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  ServoStep s;
+  for (int i = 0; i < 40 && s.status != ServoStatus::Converged && s.status != ServoStatus::Failed; ++i) {
+    s = balanced.step(underOtherLight(world_.observe()));
+    if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+  }
+  ASSERT_EQ(s.status, ServoStatus::Converged) << s.reason;
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
+}
+
+TEST_F(ServoClosedLoop, BalancedColoursStillRefuseABlockOfAnotherColour) {
+  world_.scene.boxes[0].colour = {40, 90, 230};
+  world_.T_base_tcp = demo_pose_;
+  ServoParams params;
+  params.match.locate_object = false;
+  params.match.locate_when_lost = false;
+  params.match.check_consistency = false;
+  params.match.balance_colours = true;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  const ServoStep s = servo.step(world_.observe());
+  EXPECT_EQ(s.status, ServoStatus::FitFailed);
+  EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
+}
+
 TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {
   world_.T_base_tcp = demo_pose_;
   Observation live = world_.observe();

@@ -92,6 +92,11 @@ TEST(RunSim, BadInputIsExitStatusTwoWithTheReason) {
                                poolOfScene(3).string() + "' --depth-noise gaussian");
   EXPECT_EQ(bad_noise.status, 2) << bad_noise.output;
   EXPECT_NE(bad_noise.output.find("unknown depth noise 'gaussian'"), std::string::npos) << bad_noise.output;
+  const CliRun bad_balance = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --demos '" +
+                                 poolOfScene(3).string() + "' --colour-balance auto");
+  EXPECT_EQ(bad_balance.status, 2) << bad_balance.output;
+  EXPECT_NE(bad_balance.output.find("--colour-balance 'auto': expected off or grey_world"), std::string::npos)
+      << bad_balance.output;
 
   const CliRun no_sim = cli("run '" + tree("shape_sorting.xml") + "' --seed 3");
   EXPECT_EQ(no_sim.status, 2) << no_sim.output;

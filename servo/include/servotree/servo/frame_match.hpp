@@ -52,6 +52,11 @@ struct MatchParams {
   double locate_max_rms_error = 60.0;
   double lost_colour_error = 80.0;
   LocatorParams locator;
+  // Balance the live colours to the demo view's (colour_balance.hpp, grey world) before
+  // matching, so that every colour comparison and the flow see the demo's light. Off by
+  // default: it helps under a scene-wide light change and hurts under a new table colour
+  // (docs/robustness.md).
+  bool balance_colours = false;
 };
 
 struct FrameMatch {
