@@ -81,8 +81,8 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
   echo "Seeds $SEEDS, demos $(basename "$demos") (nominal scenes 0-9), written by scripts/experiments/robustness.sh"
   echo "at $(git -C "$ROOT" rev-parse --short HEAD) on $(date -u +%F). First block and all blocks: successes/episodes (rate, 95 % Wilson interval)."
   echo
-  echo "| variation | strength | tree | flow | first block | all blocks | first block vs nominal | failure causes (steps) |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| variation | strength | tree | flow | first block | all blocks | blocks inserted | first block vs nominal | failure causes (steps) |"
+  echo "|---|---|---|---|---|---|---|---|---|"
   for condition in "${conditions[@]}"; do
     read -r v s <<< "$condition"
     for tree in $TREES; do
@@ -93,7 +93,7 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
         delta=-
         [ -f "$nominal" ] && delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
           '(($a[0].variants[0].first_block.rate - $b[0].variants[0].first_block.rate) * 100 | round) as $d | if $d > 0 then "+\($d) pt" else "\($d) pt" end')
-        echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $delta | $(causes "$summary") |"
+        echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $(jq -r '.variants[0].blocks_inserted | "\(.successes)/\(.blocks)"' "$summary") | $delta | $(causes "$summary") |"
       done
     done
   done
@@ -132,10 +132,12 @@ if [ ${#plotted[@]} -gt 0 ]; then
       sep=""
       for tree in $TREES; do
         for flow in $FLOWS; do
+          [ -s "$out/plots/${v}_${tree%%=*}_${flow}.dat" ] || continue  # not run (yet)
           line+="$sep '$out/plots/${v}_${tree%%=*}_${flow}.dat' using 1:2:3:4 with yerrorlines title '${tree%%=*} ${flow}'"
           sep=","
         done
       done
+      [ -n "$sep" ] || line="plot NaN notitle"  # an empty panel keeps the others in place
       echo "$line"
     done
     echo "unset multiplot"
