@@ -5,7 +5,8 @@
 # for two optical flows. One evaluation folder per (variation, strength, tree, flow) under
 # $RESULTS/robustness/runs, then $RESULTS/robustness/table.md (success on the first block and on
 # all blocks with 95 % Wilson intervals, next to the nominal scene, and the failure causes) and
-# $RESULTS/robustness/success.png (success against strength).
+# $RESULTS/robustness/success.png (success against strength) and $RESULTS/robustness/reasons.md
+# (why the steps failed).
 #
 # Besides common.sh's settings (SERVOTREE, RESULTS, JOBS, SEEDS; here SEEDS defaults to
 # 1000-1049, 50 scenes x 3 blocks):
@@ -99,6 +100,39 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
   done
 } > "$out/table.md"
 
+# Why steps failed: each failed step's reason in a few groups, and how often a step selected a
+# demo of a block already in the box (a new object in view taken for it), from steps.jsonl.
+reasons() {
+  jq -rs '
+    def group: if test("mean colour error") then "colour check refused the fit"
+      elif test("inlier ratio") then "too few inliers" elif test("no fit") then "no fit"
+      elif test("step limit") then "step limit" elif test("unreachable") then "goal unreachable"
+      elif test("come to rest") then "arm not at rest" elif test("dropped") then "dropped while carrying"
+      elif test("blocked") then "blocked by contact" elif . == "" then "no reason (judged after)" else "other" end;
+    (group_by(.seed) | map(. as $e | [range(length)] | map(. as $i | $e[$i] |
+       select(.selected_block as $b | [$e[:$i][] | select(.verdict == "inserted") | .selected_block] | index($b))) | length) | add) as $again
+    | (map(select(.cause != "")) | map(.reason | group) | group_by(.) | map({k: .[0], n: length}) | sort_by(-.n)
+       | map("\(.k) \(.n)") | join(", ")) + (if $again > 0 then "; selected an inserted block \($again)" else "" end)' "$1"
+}
+{
+  echo "# Why steps failed under each variation"
+  echo
+  echo "Each failed step's reason (from steps.jsonl), grouped; and the steps that selected a demo of a block already in the box."
+  echo
+  echo "| variation | strength | tree | flow | reasons of the failed steps |"
+  echo "|---|---|---|---|---|"
+  for condition in "${conditions[@]}"; do
+    read -r v s <<< "$condition"
+    for tree in $TREES; do
+      for flow in $FLOWS; do
+        steps="$out/runs/${v}_${s}_${tree%%=*}_${flow}/steps.jsonl"
+        [ -f "$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json" ] || continue
+        echo "| $v | $s | ${tree%%=*} | $flow | $(reasons "$steps") |"
+      done
+    done
+  done
+} > "$out/reasons.md"
+
 # Success against strength: one panel per variation with a strength, one line per tree and flow,
 # strength 0 being the nominal scene.
 plotted=()
@@ -144,4 +178,4 @@ if [ ${#plotted[@]} -gt 0 ]; then
   } > "$out/plots/success.gp"
   gnuplot "$out/plots/success.gp"
 fi
-echo "wrote $out/table.md and $out/success.png" >&2
+echo "wrote $out/table.md, $out/reasons.md and $out/success.png" >&2
