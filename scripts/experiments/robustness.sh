@@ -58,20 +58,28 @@ scene_for() {  # VARIATION[+FIELD] STRENGTH -> scene file
   echo "$file"
 }
 
-for condition in "${conditions[@]}"; do
-  [ "${TABLE_ONLY:-0}" = 1 ] && break
-  read -r v s <<< "$condition"
-  scene=$(scene_for "$v" "$s")
-  for tree in $TREES; do
-    for flow in $FLOWS; do
-      run="$out/runs/${v}_${s}_${tree%%=*}_${flow}"
-      balance=()
-      [ "$flow" = "${flow%+balance}" ] || balance=(--colour-balance grey_world)
-      timed robustness "$SERVOTREE" eval --tree "$ROOT/trees/${tree#*=}" --scene "$scene" --seeds "$SEEDS" \
-        --demos "$demos" --out "$run" --flow "${flow%+balance}" "${balance[@]}" -j "$JOBS" > "$run.out"
+# Every evaluation as "VARIATION STRENGTH TREE FLOW", in the table's order, and its folder.
+each_run() {
+  local condition v s tree flow
+  for condition in "${conditions[@]}"; do
+    read -r v s <<< "$condition"
+    for tree in $TREES; do
+      for flow in $FLOWS; do echo "$v $s $tree $flow"; done
     done
   done
-done
+}
+run_dir() { echo "$out/runs/${1}_${2}_${3%%=*}_${4}"; }
+
+if [ "${TABLE_ONLY:-0}" != 1 ]; then
+  while read -r v s tree flow; do
+    run=$(run_dir "$v" "$s" "$tree" "$flow")
+    balance=()
+    [ "$flow" = "${flow%+balance}" ] || balance=(--colour-balance grey_world)
+    timed robustness "$SERVOTREE" eval --tree "$ROOT/trees/${tree#*=}" --scene "$(scene_for "$v" "$s")" \
+      --seeds "$SEEDS" --demos "$demos" --out "$run" --flow "${flow%+balance}" "${balance[@]}" -j "$JOBS" \
+      < /dev/null > "$run.out"
+  done < <(each_run)
+fi
 
 # The table: one row per condition, tree and flow, from each evaluation's summary.json.
 pct() { jq -r "$1 | \"\\(.successes)/\\(.episodes) (\\(.rate * 100 | round) %, \\(.wilson95_low * 100 | round)-\\(.wilson95_high * 100 | round))\"" "$2"; }
@@ -84,20 +92,15 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
   echo
   echo "| variation | strength | tree | flow | first block | all blocks | blocks inserted | first block vs nominal | failure causes (steps) |"
   echo "|---|---|---|---|---|---|---|---|---|"
-  for condition in "${conditions[@]}"; do
-    read -r v s <<< "$condition"
-    for tree in $TREES; do
-      for flow in $FLOWS; do
-        summary="$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json"
-        nominal="$out/runs/nominal_0_${tree%%=*}_${flow}/summary.json"
-        [ -f "$summary" ] || continue
-        delta=-
-        [ -f "$nominal" ] && delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
-          '(($a[0].variants[0].first_block.rate - $b[0].variants[0].first_block.rate) * 100 | round) as $d | if $d > 0 then "+\($d) pt" else "\($d) pt" end')
-        echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $(jq -r '.variants[0].blocks_inserted | "\(.successes)/\(.blocks)"' "$summary") | $delta | $(causes "$summary") |"
-      done
-    done
-  done
+  while read -r v s tree flow; do
+    summary="$(run_dir "$v" "$s" "$tree" "$flow")/summary.json"
+    nominal="$(run_dir nominal 0 "$tree" "$flow")/summary.json"
+    [ -f "$summary" ] || continue
+    delta=-
+    [ -f "$nominal" ] && delta=$(jq -rn --slurpfile a "$summary" --slurpfile b "$nominal" \
+      '(($a[0].variants[0].first_block.rate - $b[0].variants[0].first_block.rate) * 100 | round) as $d | if $d > 0 then "+\($d) pt" else "\($d) pt" end')
+    echo "| $v | $s | ${tree%%=*} | $flow | $(pct .variants[0].first_block "$summary") | $(pct .variants[0].all_blocks "$summary") | $(jq -r '.variants[0].blocks_inserted | "\(.successes)/\(.blocks)"' "$summary") | $delta | $(causes "$summary") |"
+  done < <(each_run)
 } > "$out/table.md"
 
 # Why steps failed: each failed step's reason in a few groups, and how often a step selected a
@@ -121,16 +124,11 @@ reasons() {
   echo
   echo "| variation | strength | tree | flow | reasons of the failed steps |"
   echo "|---|---|---|---|---|"
-  for condition in "${conditions[@]}"; do
-    read -r v s <<< "$condition"
-    for tree in $TREES; do
-      for flow in $FLOWS; do
-        steps="$out/runs/${v}_${s}_${tree%%=*}_${flow}/steps.jsonl"
-        [ -f "$out/runs/${v}_${s}_${tree%%=*}_${flow}/summary.json" ] || continue
-        echo "| $v | $s | ${tree%%=*} | $flow | $(reasons "$steps") |"
-      done
-    done
-  done
+  while read -r v s tree flow; do
+    run=$(run_dir "$v" "$s" "$tree" "$flow")
+    [ -f "$run/summary.json" ] || continue
+    echo "| $v | $s | ${tree%%=*} | $flow | $(reasons "$run/steps.jsonl") |"
+  done < <(each_run)
 } > "$out/reasons.md"
 
 # Success against strength: one panel per variation with a strength, one line per tree and flow,

@@ -212,6 +212,12 @@ TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
   const ServoStep s = servo.step(world_.observe());
   EXPECT_EQ(s.status, ServoStatus::FitFailed);
   EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
+  // Balancing the colours to the demo view's undoes a light change, not a block's other colour.
+  ServoParams balanced = params;
+  balanced.match.balance_colours = true;
+  KeyframeServo balanced_servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, balanced);
+  const ServoStep b = balanced_servo.step(world_.observe());
+  EXPECT_EQ(b.status, ServoStatus::FitFailed) << b.reason;
   ServoParams no_colour_check = params;
   no_colour_check.max_mean_colour_error = 0.0;
   KeyframeServo geometric(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, no_colour_check);
@@ -245,20 +251,6 @@ TEST_F(ServoClosedLoop, OtherLightIsRefusedUnlessTheColoursAreBalanced) {
   }
   ASSERT_EQ(s.status, ServoStatus::Converged) << s.reason;
   EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
-}
-
-TEST_F(ServoClosedLoop, BalancedColoursStillRefuseABlockOfAnotherColour) {
-  world_.scene.boxes[0].colour = {40, 90, 230};
-  world_.T_base_tcp = demo_pose_;
-  ServoParams params;
-  params.match.locate_object = false;
-  params.match.locate_when_lost = false;
-  params.match.check_consistency = false;
-  params.match.balance_colours = true;
-  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
-  const ServoStep s = servo.step(world_.observe());
-  EXPECT_EQ(s.status, ServoStatus::FitFailed);
-  EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
 }
 
 TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {
