@@ -16,9 +16,9 @@
 
 #include "../eval/episode_steps.hpp"
 #include "record_pool.hpp"
+#include "servotree/servo/colour_balance.hpp"
 #include "servotree/servo/ranking.hpp"
 #include "servotree/servo/stage_clock.hpp"
-#include "servotree/servo/colour_balance.hpp"
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/variations.hpp"
