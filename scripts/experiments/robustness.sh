@@ -103,6 +103,50 @@ causes() { jq -r '.variants[0].causes | to_entries | map(select(.value > 0)) | s
   done < <(each_run)
 } > "$out/table.md"
 
+# The same evaluations side by side: one row per condition, "first / all blocks" out of the
+# episodes per tree and flow, and per tree the flow that inserted the most first blocks (all
+# blocks break a tie), so a reader sees which flow does best under each variation.
+counts() { jq -r '.variants[0] | "\(.first_block.successes) / \(.all_blocks.successes)"' "$1"; }
+best_flow() {  # CONDITION_V CONDITION_S TREE -> the best flow, "tie", or "-" if fewer than two ran
+  local flow summary ran=0 best=- best_key=-1 key tie=0
+  for flow in $FLOWS; do
+    summary="$(run_dir "$1" "$2" "$3" "$flow")/summary.json"
+    [ -f "$summary" ] || continue
+    ran=$((ran + 1))
+    key=$(jq -r '.variants[0] | .first_block.successes * 1000 + .all_blocks.successes' "$summary")
+    if [ "$key" -gt "$best_key" ]; then best=$flow best_key=$key tie=0
+    elif [ "$key" -eq "$best_key" ]; then tie=1; fi
+  done
+  if [ "$ran" -lt 2 ]; then echo -; elif [ "$tie" = 1 ]; then echo tie; else echo "$best"; fi
+}
+{
+  header="| variation | strength |" rule="|---|---|"
+  for tree in $TREES; do
+    for flow in $FLOWS; do header+=" ${tree%%=*} $flow |"; rule+="---|"; done
+  done
+  for tree in $TREES; do header+=" best flow, ${tree%%=*} |"; rule+="---|"; done
+  echo
+  echo "## Side by side"
+  echo
+  echo "First block / all blocks, successes out of the episodes of $SEEDS; \"-\" not run. The best flow"
+  echo "inserted the most first blocks (all blocks break a tie)."
+  echo
+  echo "$header"
+  echo "$rule"
+  for condition in "${conditions[@]}"; do
+    read -r v s <<< "$condition"
+    row="| $v | $s |" any=0
+    for tree in $TREES; do
+      for flow in $FLOWS; do
+        summary="$(run_dir "$v" "$s" "$tree" "$flow")/summary.json"
+        if [ -f "$summary" ]; then row+=" $(counts "$summary") |"; any=1; else row+=" - |"; fi
+      done
+    done
+    for tree in $TREES; do row+=" $(best_flow "$v" "$s" "$tree") |"; done
+    [ "$any" = 1 ] && echo "$row"
+  done
+} >> "$out/table.md"
+
 # Why steps failed: each failed step's reason in a few groups, and how often a step selected a
 # demo of a block already in the box (a new object in view taken for it), from steps.jsonl.
 reasons() {

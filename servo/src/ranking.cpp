@@ -166,7 +166,9 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
       const Observation seen = balance ? balancedTo(live, target.view.rgb) : live;
       FrameMatch match;
       if (needs_fit) {
-        match = matchFrame(target, live, flow, match_params);  // balances by itself
+        MatchParams already_balanced = match_params;  // `seen` is balanced once, here
+        already_balanced.balance_colours = false;
+        match = matchFrame(target, seen, flow, already_balanced);
       } else {
         const cv::Mat seen_gray = balance ? flowInputGray(seen.rgb) : live_gray;
         const DemoLiveFlow f = demoToLiveFlow(target, target.gray, seen.rgb, seen_gray, flow, match_params);

@@ -86,6 +86,28 @@ TEST_F(ServoSelection, EveryImageDistanceRanksTheVisibleBlockFirst) {
   }
 }
 
+TEST_F(ServoSelection, BalancedColoursRankAsUnderTheDemosLight) {
+  // The live camera under a dimmer, bluer light: every colour scaled per channel.
+  Observation live = live_world_.observe();
+  cv::multiply(live.rgb, cv::Scalar(0.45, 0.55, 0.8), live.rgb, 1.0, CV_8UC3);
+  const DemoSet demos = DemoSet::fromDemonstrations({blue_, yellow_});
+  for (DistanceKind kind : {DistanceKind::PointQuality, DistanceKind::ColourQuality, DistanceKind::Reprojection}) {
+    SCOPED_TRACE(toString(kind));
+    SelectionParams p;
+    p.distance = kind;
+    const Ranking plain = rankDemonstrations(live, demos, *flow_, p);
+    p.match.balance_colours = true;
+    const Ranking balanced = rankDemonstrations(live, demos, *flow_, p);
+    ASSERT_TRUE(balanced.best);
+    EXPECT_EQ(balanced.candidates[*balanced.best].name, "yellow");
+    if (kind == DistanceKind::ColourQuality) {
+      // The yellow block's colours differ from its demo's only by the light, which the balance undoes.
+      EXPECT_LT(balanced.candidates[1].colour_quality.value, 20.0);
+      EXPECT_GT(plain.candidates[1].colour_quality.value, 2 * balanced.candidates[1].colour_quality.value);
+    }
+  }
+}
+
 TEST_F(ServoSelection, DistancesOfTheMatchingDemoAreSmall) {
   const Ranking r = rank(DistanceKind::PointQuality);
   const CandidateScore& yellow = r.candidates[1];
