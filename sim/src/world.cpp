@@ -414,7 +414,7 @@ struct World::Impl {
       m.length_m = 0.14;
       addVisual(0, segmentFrame(s), m, arm_white, kRobotId);
     }
-    std::vector<btCompoundShape*> link_shapes(n_links);
+    std::vector<btCompoundShape*> link_shapes(7);
     for (int i = 0; i < 7; ++i) {
       auto* compound = new btCompoundShape();
       shapes.emplace_back(compound);
@@ -449,31 +449,30 @@ struct World::Impl {
       link_shapes[i] = compound;
     }
     const Eigen::Isometry3d T_hand = PandaModel::T_link7_hand();
+    // Each finger is its pad: the link's frame sits at the pad's centre, turned as the hand, and
+    // the pad box is the link's own collision shape. (Inside a compound, Bullet drops the
+    // child's contact manifold, and with it the squeeze, whenever the child's and the block's
+    // bounding boxes merely touch, which they do while the faces are axis-aligned: for one step
+    // in several carries the pads then closed unopposed by 0.8 mm and shifted the block.)
+    std::vector<btCollisionShape*> pad_shapes(2);
     for (int f = 0; f < 2; ++f) {
       const double side = f == 0 ? 1.0 : -1.0;
-      const Eigen::Vector3d axis = T_hand.linear() * Eigen::Vector3d(0, side, 0);
       const Eigen::Vector3d pivot = T_hand * Eigen::Vector3d(0, 0, kFingerBase_m);
-      auto* compound = new btCompoundShape();
-      shapes.emplace_back(compound);
-      Eigen::Isometry3d T_pad = Eigen::Isometry3d::Identity();
-      T_pad.linear() = T_hand.linear();
-      T_pad.translation() = axis * (kPadThickness_m / 2) + T_hand.linear() * Eigen::Vector3d(0, 0, kPadLength_m / 2);
       const Eigen::Vector3d half(kPadDepth_m / 2, kPadThickness_m / 2, kPadLength_m / 2);
       btCollisionShape* pad = keep(new btBoxShape(bt(half)));
-      compound->addChildShape(bt(T_pad), pad);
-      addVisual(armBody(7 + f), T_pad, boxMesh(half), arm_dark, kRobotId);
+      addVisual(armBody(7 + f), Eigen::Isometry3d::Identity(), boxMesh(half), arm_dark, kRobotId);
       const double mass = 0.05;
       btVector3 inertia;
-      compound->calculateLocalInertia(mass, inertia);
-      arm->setupPrismatic(7 + f, mass, inertia, 6, btQuaternion::getIdentity(), bt(axis), bt(pivot),
-                          btVector3(0, 0, 0), true);
-      link_shapes[7 + f] = compound;
+      pad->calculateLocalInertia(mass, inertia);
+      arm->setupPrismatic(7 + f, mass, inertia, 6, btq(T_hand.linear().transpose()), btVector3(0, side, 0), bt(pivot),
+                          btVector3(0, side * kPadThickness_m / 2, kPadLength_m / 2), true);
+      pad_shapes[f] = pad;
     }
     arm->finalizeMultiDof();
     world->addMultiBody(arm.get());
     for (int i = 0; i < n_links; ++i) {
       auto* col = new btMultiBodyLinkCollider(arm.get(), i);
-      col->setCollisionShape(link_shapes[i]);
+      col->setCollisionShape(i < 7 ? static_cast<btCollisionShape*>(link_shapes[i]) : pad_shapes[i - 7]);
       col->setFriction(i >= 7 ? gripper.pad_friction : 0.5);
       if (i >= 7) {
         // Finger pads touch over a patch, which resists twisting; point contacts need Bullet's
@@ -548,14 +547,27 @@ struct World::Impl {
     }
   }
 
+  void forgetPadContacts() {
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      for (int f = 0; f < 2; ++f)
+        if (manifold->getBody0() == colliders[7 + f].get() || manifold->getBody1() == colliders[7 + f].get())
+          manifold->clearManifold();
+    }
+  }
+
   void applyGripperMotors() {
     const bool closing = close_cmd && !fault_open;
     // Velocity control at the force limit: the fingers stop on contact and squeeze, each pad
     // with grasp_force_N.
     const double target_mps = closing ? -gripper.speed_mps : gripper.speed_mps;
     // The squeeze of the old command is a poor start for the new one (e.g. opening): the next
-    // step starts from zero impulses.
-    if (target_mps != drive_target_mps) solver.coldStartNext();
+    // step starts from zero impulses, and the pads' contacts start afresh (their friction
+    // anchors, kept from the grasp, would drag the block sideways as the fingers open).
+    if (target_mps != drive_target_mps) {
+      solver.coldStartNext();
+      forgetPadContacts();
+    }
     drive_target_mps = target_mps;
     motors[7]->setVelocityTarget(target_mps, 1.0);
     motors[7]->setPositionTarget(0.0, 0.0);

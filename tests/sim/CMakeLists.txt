@@ -4,7 +4,7 @@ servotree_add_test(test_sim
 # The robustness variations: appearance, objects, seeds and bad input.
 servotree_add_test(test_variations SOURCES test_variations.cpp LIBS servotree_sim)
 # Fidelity against a real Panda over many seeds (physics only).
-servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp test_physics_rest.cpp test_expert_tight.cpp LIBS servotree_sim)
+servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp test_physics_rest.cpp test_expert_tight.cpp test_physics_holding.cpp LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.
 if(TARGET servotree_servo)
   servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo servotree_nodes)

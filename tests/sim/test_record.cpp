@@ -87,7 +87,11 @@ TEST(Recorder, EachPartMasksItsOwnAnchorAndTheServoTargetsAreWherePrecisionMatte
   // Above the hole the mask is the lid: it lies where the box is, not where the held block is.
   const cv::Mat& lid = rec.frames[targets[3]].foreground_mask;
   const cv::Mat& grasp = rec.frames[targets[2]].foreground_mask;
-  EXPECT_EQ(cv::countNonZero(lid & grasp), 0) << "the held block (seen as at the grasp) is not in the lid's mask";
+  // (The block settles in the fingers as they close, so its outline at the grasp and in the hand
+  // may differ by a pixel's edge.)
+  ASSERT_GT(cv::countNonZero(grasp), 100);
+  EXPECT_LT(cv::countNonZero(lid & grasp), cv::countNonZero(grasp) / 100)
+      << "the held block (seen as at the grasp) is not in the lid's mask";
 }
 
 TEST(Recorder, RecordedDemonstrationLoadsBackIdentical) {
