@@ -148,6 +148,9 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
   // candidate's flow was lost (followedColourError above lost_colour_error, or the check dropped).
   const auto rankWith = [&](const MatchParams& match_params, bool& all_lost) {
     all_lost = true;
+    // Each candidate's view is balanced once, below; the fit takes it as it is.
+    MatchParams fit_params = match_params;
+    fit_params.balance_colours = false;
     Ranking ranking;
     for (const std::size_t i : kept) {
       const DemoSetEntry& entry = demos[i];
@@ -166,9 +169,7 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
       const Observation seen = balance ? balancedTo(live, target.view.rgb) : live;
       FrameMatch match;
       if (needs_fit) {
-        MatchParams already_balanced = match_params;  // `seen` is balanced once, here
-        already_balanced.balance_colours = false;
-        match = matchFrame(target, seen, flow, already_balanced);
+        match = matchFrame(target, seen, flow, fit_params);
       } else {
         const cv::Mat seen_gray = balance ? flowInputGray(seen.rgb) : live_gray;
         const DemoLiveFlow f = demoToLiveFlow(target, target.gray, seen.rgb, seen_gray, flow, match_params);

@@ -414,7 +414,7 @@ struct World::Impl {
       m.length_m = 0.14;
       addVisual(0, segmentFrame(s), m, arm_white, kRobotId);
     }
-    std::vector<btCompoundShape*> link_shapes(7);
+    std::vector<btCollisionShape*> link_shapes(n_links);
     for (int i = 0; i < 7; ++i) {
       auto* compound = new btCompoundShape();
       shapes.emplace_back(compound);
@@ -454,7 +454,6 @@ struct World::Impl {
     // child's contact manifold, and with it the squeeze, whenever the child's and the block's
     // bounding boxes merely touch, which they do while the faces are axis-aligned: for one step
     // in several carries the pads then closed unopposed by 0.8 mm and shifted the block.)
-    std::vector<btCollisionShape*> pad_shapes(2);
     for (int f = 0; f < 2; ++f) {
       const double side = f == 0 ? 1.0 : -1.0;
       const Eigen::Vector3d pivot = T_hand * Eigen::Vector3d(0, 0, kFingerBase_m);
@@ -466,13 +465,13 @@ struct World::Impl {
       pad->calculateLocalInertia(mass, inertia);
       arm->setupPrismatic(7 + f, mass, inertia, 6, btq(T_hand.linear().transpose()), btVector3(0, side, 0), bt(pivot),
                           btVector3(0, side * kPadThickness_m / 2, kPadLength_m / 2), true);
-      pad_shapes[f] = pad;
+      link_shapes[7 + f] = pad;
     }
     arm->finalizeMultiDof();
     world->addMultiBody(arm.get());
     for (int i = 0; i < n_links; ++i) {
       auto* col = new btMultiBodyLinkCollider(arm.get(), i);
-      col->setCollisionShape(i < 7 ? static_cast<btCollisionShape*>(link_shapes[i]) : pad_shapes[i - 7]);
+      col->setCollisionShape(link_shapes[i]);
       col->setFriction(i >= 7 ? gripper.pad_friction : 0.5);
       if (i >= 7) {
         // Finger pads touch over a patch, which resists twisting; point contacts need Bullet's
@@ -547,12 +546,21 @@ struct World::Impl {
     }
   }
 
+  // Which finger's pad (0, 1) a contact manifold touches, or -1; the other body is `other`.
+  int padOf(const btPersistentManifold* manifold, const btCollisionObject** other = nullptr) const {
+    for (int f = 0; f < 2; ++f) {
+      const btCollisionObject* pad = colliders[7 + f].get();
+      if (manifold->getBody0() != pad && manifold->getBody1() != pad) continue;
+      if (other) *other = manifold->getBody0() == pad ? manifold->getBody1() : manifold->getBody0();
+      return f;
+    }
+    return -1;
+  }
+
   void forgetPadContacts() {
     for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
       btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-      for (int f = 0; f < 2; ++f)
-        if (manifold->getBody0() == colliders[7 + f].get() || manifold->getBody1() == colliders[7 + f].get())
-          manifold->clearManifold();
+      if (padOf(manifold) >= 0) manifold->clearManifold();
     }
   }
 
@@ -650,14 +658,11 @@ struct World::Impl {
     const int n = dispatcher.getNumManifolds();
     for (int m = 0; m < n; ++m) {
       const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-      for (int f = 0; f < 2; ++f) {
-        const btCollisionObject* pad = colliders[7 + f].get();
-        if (manifold->getBody0() != pad && manifold->getBody1() != pad) continue;
-        const btCollisionObject* other = manifold->getBody0() == pad ? manifold->getBody1() : manifold->getBody0();
-        if (!(other->getBroadphaseHandle()->m_collisionFilterGroup & kGroupBlock)) continue;
-        for (int c = 0; c < manifold->getNumContacts(); ++c)
-          force[f] += manifold->getContactPoint(c).getAppliedImpulse() / dt;
-      }
+      const btCollisionObject* other = nullptr;
+      const int f = padOf(manifold, &other);
+      if (f < 0 || !(other->getBroadphaseHandle()->m_collisionFilterGroup & kGroupBlock)) continue;
+      for (int c = 0; c < manifold->getNumContacts(); ++c)
+        force[f] += manifold->getContactPoint(c).getAppliedImpulse() / dt;
     }
     return force;
   }
