@@ -61,6 +61,7 @@ btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObj
                                     cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2});
     }
   }
+  coldStartBlockOnBlock(manifolds, numManifolds);
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   if (cold_next_)
@@ -68,6 +69,23 @@ btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObj
   else
     warmStart(info);
   return result;
+}
+
+void WarmStartedMultiBodySolver::coldStartBlockOnBlock(btPersistentManifold** manifolds, int numManifolds) {
+  for (int m = 0; m < numManifolds; ++m) {
+    btPersistentManifold* manifold = manifolds[m];
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    if (a->isStaticOrKinematicObject() || b->isStaticOrKinematicObject() || btMultiBodyLinkCollider::upcast(a) ||
+        btMultiBodyLinkCollider::upcast(b))
+      continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      btManifoldPoint& cp = manifold->getContactPoint(p);
+      cp.m_appliedImpulse = 0;
+      cp.m_appliedImpulseLateral1 = 0;
+      cp.m_appliedImpulseLateral2 = 0;
+    }
+  }
 }
 
 void WarmStartedMultiBodySolver::warmStart(const btContactSolverInfo& info) {

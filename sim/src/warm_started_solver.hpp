@@ -72,6 +72,11 @@ class WarmStartedMultiBodySolver : public btMultiBodyConstraintSolver {
   void applyToSide(btMultiBody* multibody, int jac_index, int delta_vel_index, int solver_body_id,
                    const btVector3& normal, const btVector3& angular, double impulse);
   void warmStart(const btContactSolverInfo& info);
+  /// Contacts between two free bodies (a block on a block) start from zero, as with Bullet's
+  /// warm start off: started from last step's impulses, stacks of three blocks rocked at up to
+  /// 20 mm/s (37 of 50 tower seeds); from zero, at most 2 mm/s (13 of 50). Contacts with the
+  /// table, the box and the arm keep theirs (from zero, circles on the table jitter).
+  static void coldStartBlockOnBlock(btPersistentManifold** manifolds, int numManifolds);
 
   std::vector<RowImpulse> rows_;
   std::vector<ContactFriction> friction_;  // the current solve's snapshot

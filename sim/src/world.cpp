@@ -19,6 +19,8 @@
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/rng.hpp"
 #include "servotree/sim/variations.hpp"
+#include "contact_islands.hpp"
+#include "sleep_at_rest.hpp"
 #include "warm_started_solver.hpp"
 
 namespace servotree::sim {
@@ -110,7 +112,8 @@ struct World::Impl {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   WarmStartedMultiBodySolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<ContactIslandWorld> world;
+  SleepAtRest sleep_at_rest;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
@@ -151,7 +154,7 @@ struct World::Impl {
       throw std::invalid_argument("gripper grasp_force_N = " + std::to_string(gripper.grasp_force_N) +
                                   " N: the Franka Hand grasps with more than 0 and at most 70 N continuously");
     dt = 1.0 / scene.physics.rate_hz;
-    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+    world = std::make_unique<ContactIslandWorld>(&dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, -scene.physics.gravity_mps2));
     world->getSolverInfo().m_numIterations = scene.physics.solver_iterations;
     // Deterministic solver order: no randomised constraint order.
@@ -198,8 +201,8 @@ struct World::Impl {
     return s;
   }
 
-  // A body that moves freely (a block, a distractor): no bounce, a little damping, and never
-  // asleep, since sleeping would make results depend on history. The caller owns and adds it.
+  // A body that moves freely (a block, a distractor): no bounce, a little damping, asleep while
+  // it stays where it is (SleepAtRest). The caller owns and adds it.
   btRigidBody* newMovableBody(btCollisionShape* shape, const Eigen::Isometry3d& T, double mass_kg, double friction) {
     btVector3 inertia(0, 0, 0);
     shape->calculateLocalInertia(mass_kg, inertia);
@@ -212,7 +215,7 @@ struct World::Impl {
     info.m_linearDamping = 0.05;
     info.m_angularDamping = 0.05;
     auto* body = new btRigidBody(info);
-    body->setActivationState(DISABLE_DEACTIVATION);
+    sleep_at_rest.watch(body);
     return body;
   }
 
@@ -402,6 +405,7 @@ struct World::Impl {
     arm = std::make_unique<btMultiBody>(n_links, 0.0, btVector3(0, 0, 0), true, false);
     arm->setBaseWorldTransform(btTransform::getIdentity());
     arm->setHasSelfCollision(false);
+    arm->setCanSleep(false);  // it is driven by its motors' targets, which would not wake it
     arm->setLinearDamping(0.0);
     arm->setAngularDamping(0.0);
 
@@ -644,6 +648,7 @@ struct World::Impl {
 
   void step() {
     world->stepSimulation(dt, 0, dt);
+    sleep_at_rest.afterStep();
     ++steps;
     const double t = steps * dt;
     updateFault(t);
@@ -695,6 +700,7 @@ void World::placeBlock(int i, const Eigen::Isometry3d& T) {
   b->setLinearVelocity(btVector3(0, 0, 0));
   b->setAngularVelocity(btVector3(0, 0, 0));
   b->clearForces();
+  impl_->sleep_at_rest.restart(b);  // a sleeping block would stay where it was put, even in mid-air
   impl_->previous_z[i] = (impl_->T_base_box.inverse() * T.translation()).z();
   impl_->status[i] = BlockStatus{};
 }

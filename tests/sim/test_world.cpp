@@ -54,6 +54,24 @@ TEST(World, BlockReleasedAboveItsOwnHoleFallsIn) {
   }
 }
 
+// A block that has lain still long enough to sleep, then placed by hand, wakes and falls from
+// the first step: it does not hang where it was put, even for a step.
+TEST(World, ASleepingBlockPlacedByHandFallsIn) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  World world(scene, 1);
+  world.stepFor(2.0);
+  const Eigen::Vector3d on_table = world.blockPose(0).translation();
+  world.stepFor(0.5);
+  ASSERT_EQ((world.blockPose(0).translation() - on_table).norm(), 0.0) << "the block should be asleep";
+  const int hole = scene.holeIndex(scene.blocks[0].hole);
+  world.placeBlock(0, above(world.holePose(hole), scene.blocks[0].height_m / 2 + 0.01, 0.0));
+  world.step();
+  EXPECT_LT(world.blockLinearVelocity(0).z(), 0.0) << "falling from the first step";
+  world.stepFor(1.5);
+  EXPECT_TRUE(world.blockStatus(0).inserted);
+  EXPECT_LT(world.blockPose(0).translation().z(), world.lidTopZ() - scene.box.lid_thickness_m);
+}
+
 TEST(World, BlockReleasedAboveAWrongHoleStaysOnTheLid) {
   const SceneSpec scene = test::shippedScene("shape_sorting");
   // The square cube and the cylinder are both too big for the triangle hole; the triangle
