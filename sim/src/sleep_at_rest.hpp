@@ -10,10 +10,11 @@ namespace servotree::sim {
 
 /// Bullet puts an island to sleep once all its bodies have been slower than a speed threshold
 /// for a while. Stacked blocks rock in a limit cycle of the contact solver, at most 0.15 mm and
-/// 0.2 degrees wide but at up to 7 mm/s, so a speed that lets them sleep also freezes a block
-/// still sliding off a hole's edge (1 cm/s did, on the tight box). Here a body may sleep only once it has stayed within
-/// kStillDistance_m and kStillAngle_rad of one pose for kStillFor_s; Bullet then sends its
-/// island to sleep when every body in it may, and wakes it when something awake touches it.
+/// 0.2 degrees wide but at up to 7 mm/s, so a speed that lets them sleep also freezes blocks
+/// still moving into a hole (with 1 cm/s, a square of ExpertTight ended outside its hole). Here
+/// a body may sleep only once it has stayed within kStillDistance_m and kStillAngle_rad of one
+/// pose for kStillFor_s; Bullet then sends its island to sleep when every body in it may, and
+/// wakes it when something awake touches it.
 /// Deterministic: it depends only on the bodies' poses.
 class SleepAtRest {
  public:
