@@ -19,6 +19,11 @@ int ordinalOf(const btMultiBodyConstraintArray& rows, int i) {
   return i - first;
 }
 
+// Whether one side of a contact manifold is a link of the arm (its rows are multibody rows).
+bool touchesArm(const btPersistentManifold* manifold) {
+  return btMultiBodyLinkCollider::upcast(manifold->getBody0()) || btMultiBodyLinkCollider::upcast(manifold->getBody1());
+}
+
 }  // namespace
 
 void WarmStartedMultiBodySolver::startRow(btMultiBodySolverConstraint& row, double impulse) {
@@ -53,8 +58,7 @@ btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObj
   friction_.clear();
   for (int m = 0; m < numManifolds; ++m) {
     const btPersistentManifold* manifold = manifolds[m];
-    if (!btMultiBodyLinkCollider::upcast(manifold->getBody0()) && !btMultiBodyLinkCollider::upcast(manifold->getBody1()))
-      continue;
+    if (!touchesArm(manifold)) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& cp = manifold->getContactPoint(p);
       friction_.push_back({&cp, cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
@@ -74,10 +78,8 @@ btScalar WarmStartedMultiBodySolver::solveGroupCacheFriendlySetup(btCollisionObj
 void WarmStartedMultiBodySolver::coldStartBlockOnBlock(btPersistentManifold** manifolds, int numManifolds) {
   for (int m = 0; m < numManifolds; ++m) {
     btPersistentManifold* manifold = manifolds[m];
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    if (a->isStaticOrKinematicObject() || b->isStaticOrKinematicObject() || btMultiBodyLinkCollider::upcast(a) ||
-        btMultiBodyLinkCollider::upcast(b))
+    if (touchesArm(manifold) || manifold->getBody0()->isStaticOrKinematicObject() ||
+        manifold->getBody1()->isStaticOrKinematicObject())
       continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       btManifoldPoint& cp = manifold->getContactPoint(p);
