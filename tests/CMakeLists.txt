@@ -14,7 +14,7 @@ function(servotree_add_test name)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(part engine cli robot servo sim)
+foreach(part util engine cli robot servo sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
