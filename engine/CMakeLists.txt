@@ -1,5 +1,6 @@
 # engine/: the behaviour-tree core (BehaviorTree.CPP v4 XML, nodes, blackboard, scripting,
-# factory, plugins, loggers). It links no robotics library; only tinyxml2 and the standard library.
+# factory, plugins, loggers). It links no robotics library; only tinyxml2, the standard library
+# and util/ (valid UTF-8 and JSON string literals, linked in privately).
 find_package(Threads REQUIRED)
 find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
@@ -21,7 +22,7 @@ set_target_properties(servotree_engine PROPERTIES OUTPUT_NAME servotree_engine E
 target_include_directories(servotree_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${TINYXML2_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(servotree_engine PUBLIC Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${TINYXML2_LIBRARY})
+target_link_libraries(servotree_engine PUBLIC Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${TINYXML2_LIBRARY} servotree::util)
 if(cppzmq_FOUND)
   target_link_libraries(servotree_engine PRIVATE cppzmq)
 endif()

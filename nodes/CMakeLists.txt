@@ -4,6 +4,6 @@ file(GLOB_RECURSE nodes_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(servotree_nodes SHARED ${nodes_sources})
 add_library(servotree::nodes ALIAS servotree_nodes)
 target_include_directories(servotree_nodes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(servotree_nodes PUBLIC servotree::engine servotree::servo servotree::robot)
+target_link_libraries(servotree_nodes PUBLIC servotree::engine servotree::servo servotree::robot PRIVATE servotree::util)
 # The learned distance's shipped weights, read in place like the shipped scenes.
-target_compile_definitions(servotree_nodes PRIVATE SERVOTREE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(servotree_nodes PRIVATE SERVOTREE_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")

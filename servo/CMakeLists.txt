@@ -19,6 +19,6 @@ target_include_directories(servotree_servo
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(servotree_servo
   PUBLIC servotree::types Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
-  PRIVATE opencv_video opencv_optflow nlohmann_json::nlohmann_json ${PCL_LIBRARIES})
+  PRIVATE servotree::util opencv_video opencv_optflow nlohmann_json::nlohmann_json ${PCL_LIBRARIES})
 target_include_directories(servotree_servo SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(servotree_servo PRIVATE ${PCL_DEFINITIONS})

@@ -13,6 +13,6 @@ add_library(servotree_sim STATIC ${sim_sources})
 add_library(servotree::sim ALIAS servotree_sim)
 target_include_directories(servotree_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(servotree_sim
-  PUBLIC servotree_robot opencv_core opencv_imgproc
+  PUBLIC servotree_robot servotree::util opencv_core opencv_imgproc
   PRIVATE PkgConfig::BULLET PkgConfig::EPOXY NLopt::nlopt nlohmann_json::nlohmann_json opencv_imgcodecs opencv_videoio)
 target_compile_definitions(servotree_sim PRIVATE SERVOTREE_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "json_text.hpp"
+#include "servotree/util/json_text.hpp"
 
 namespace servotree::bt {
 namespace {
@@ -163,7 +163,7 @@ std::string Blackboard::toJson() const {
   for (const auto& [key, entry] : entries) {
     if (!first) out += ",";
     first = false;
-    out += detail::jsonQuote(key);
+    out += util::jsonString(key);
     out += ":";
     std::lock_guard<std::mutex> lock(entry->mutex);
     out += bt::toJson(entry->value);
@@ -191,7 +191,7 @@ std::string toJson(const Any& value) {
       return std::to_string(value.integerValue());
     case Any::Kind::Real:
       return std::isfinite(value.realValue()) ? formatReal(value.realValue()) : "null";
-    case Any::Kind::String: return detail::jsonQuote(value.stringValue());
+    case Any::Kind::String: return util::jsonString(value.stringValue());
     case Any::Kind::Other:
       if (auto* v = value.castPtr<std::vector<int>>()) return jsonArray(*v);
       if (auto* v = value.castPtr<std::vector<double>>()) return jsonArray(*v);
@@ -201,7 +201,7 @@ std::string toJson(const Any& value) {
         for (std::size_t i = 0; i < v->size(); ++i) out += std::string(i ? "," : "") + ((*v)[i] ? "true" : "false");
         return out + "]";
       }
-      return detail::jsonQuote("<" + value.typeName() + ">");
+      return util::jsonString("<" + value.typeName() + ">");
   }
   return "null";
 }

@@ -5,14 +5,14 @@
 
 namespace servotree::nodes {
 
-std::filesystem::path shippedWeightFile() { return std::filesystem::path(SERVOTREE_MODEL_DIR) / "selector.mlp"; }
+std::filesystem::path shippedWeightFile() { return std::filesystem::path(SERVOTREE_WEIGHTS_DIR) / "selector.mlp"; }
 
 bt::PortsList rankingPorts() {
   return {bt::InputPort<std::string>("distance", "reprojection",
                                      "selection distance: point_quality, colour_quality, reprojection, learned or random"),
           bt::InputPort<std::string>("weights", "",
                                      "MLP weight file of the learned distance (servo Mlp::save format); "
-                                     "empty: the shipped models/selector.mlp; read for distance 'learned' only"),
+                                     "empty: the shipped weights/selector.mlp; read for distance 'learned' only"),
           bt::InputPort<std::string>("objects", "",
                                      "';'-separated target objects the candidates must have; empty: every object"),
           bt::InputPort<std::string>("part", "grasp",

@@ -6,30 +6,9 @@
 #include <cstdio>
 
 #include "servotree/bt/convert.hpp"
+#include "servotree/util/json_text.hpp"
 
 namespace servotree::nodes {
-
-std::string jsonString(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 std::string jsonNumber(double value) { return std::isfinite(value) ? bt::formatReal(value) : "null"; }
 
@@ -45,11 +24,11 @@ std::string formatShort(double value) {
 
 void JsonObject::key(std::string_view key) {
   if (!body_.empty()) body_ += ",";
-  body_ += jsonString(key) + ":";
+  body_ += util::jsonString(key) + ":";
 }
 JsonObject& JsonObject::add(std::string_view k, std::string_view value) {
   key(k);
-  body_ += jsonString(value);
+  body_ += util::jsonString(value);
   return *this;
 }
 JsonObject& JsonObject::add(std::string_view k, double value) {

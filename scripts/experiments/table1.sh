@@ -2,7 +2,7 @@
 # Experiment 1, the paper's Table 1: the selection distances compared on the same scenes.
 # FlowControl-C (trees/shape_sorting.xml) over $SEEDS (100 scenes x 3 blocks), demos of every
 # block of scenes 0-9 (the default pool; no evaluated scene is a demo's). Results: $RESULTS/table1.
-# The learned distance uses the shipped weights (models/selector.mlp) unless WEIGHTS names another file.
+# The learned distance uses the shipped weights (weights/selector.mlp) unless WEIGHTS names another file.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 demos=$(pool shape_sorting 0-9 shape_sorting-0-9)

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "servotree/util/seed_mix.hpp"
+
 namespace servotree::servo {
 
 namespace {
@@ -105,7 +107,7 @@ Mlp trainMlp(const TrainingSet& data, const TrainParams& p, TrainReport* report)
     mb.push_back(Eigen::VectorXd::Zero(mlp.biases()[l].size()));
     vb.push_back(mb.back());
   }
-  std::mt19937_64 rng(p.seed ^ 0x9e3779b97f4a7c15ull);
+  std::mt19937_64 rng(p.seed ^ util::kGoldenGamma);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
   std::size_t cursor = order.size();

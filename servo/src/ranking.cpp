@@ -10,6 +10,7 @@
 #include "servotree/servo/colour_balance.hpp"
 #include "servotree/servo/flow_image.hpp"
 #include "servotree/servo/stage_clock.hpp"
+#include "servotree/util/seed_mix.hpp"
 
 namespace servotree::servo {
 
@@ -80,12 +81,7 @@ std::string describe(const CandidateFilter& filter, const DemoSet& demos) {
 
 // splitmix64's finaliser: a cheap, well-mixed, platform-independent hash step, so a (seed, draw)
 // pair picks the same demo with every compiler and standard library.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+std::uint64_t mix(std::uint64_t x) { return util::splitMixNext(x); }
 
 // Hashing the demo-set index (not the candidate's position) keeps a demo's score independent of
 // which other demos the filter drops.

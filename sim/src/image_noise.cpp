@@ -6,13 +6,14 @@
 
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/rng.hpp"
+#include "servotree/util/seed_mix.hpp"
 
 namespace servotree::sim::detail {
 
 void applyImageNoise(cv::Mat& rgb, cv::Mat& depth_m, const robot::CameraIntrinsics& intrinsics,
                      const ImageNoiseSpec& noise, std::uint64_t world_seed, std::uint64_t step) {
   // Streams of their own, apart from SimRobot's --depth-noise stream (seed * 1000003 + step).
-  const std::uint64_t frame = (world_seed * 0x9E3779B97F4A7C15ull) ^ (step * 0xD1B54A32D192ED03ull);
+  const std::uint64_t frame = util::spreadSeed(world_seed) ^ (step * 0xD1B54A32D192ED03ull);
   if (noise.blur_sigma_px > 0) cv::GaussianBlur(rgb, rgb, cv::Size(0, 0), noise.blur_sigma_px);
   if (noise.rgb_sigma > 0) {
     Rng rng(frame ^ 0x5bd1e995ull);

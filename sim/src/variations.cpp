@@ -12,6 +12,7 @@
 #include "servotree/sim/camera.hpp"
 #include "servotree/sim/placement.hpp"
 #include "servotree/sim/rng.hpp"
+#include "servotree/util/seed_mix.hpp"
 
 namespace servotree::sim {
 namespace {
@@ -46,7 +47,7 @@ Rng variationRng(std::uint64_t seed, const std::string& name) {
     h ^= c;
     h *= 0x100000001b3ull;
   }
-  return Rng(seed * 0x9E3779B97F4A7C15ull ^ h);
+  return Rng(util::spreadSeed(seed) ^ h);
 }
 
 [[noreturn]] void fail(const SceneSpec& s, const std::string& name, const std::string& what) {

@@ -4,8 +4,8 @@
 # except Recover's, which builds as its own program (CMakeLists_recover.cmake).
 file(GLOB nodes_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(FILTER nodes_test_sources EXCLUDE REGEX "(^|/)test_recover[^/]*\\.cpp$")
-servotree_add_test(test_nodes SOURCES ${nodes_test_sources} LIBS servotree_nodes servotree_sim)
-target_include_directories(test_nodes PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim ${PROJECT_SOURCE_DIR}/tests/sim)
+servotree_add_test(test_nodes SOURCES ${nodes_test_sources} LIBS servotree_nodes servotree_sim servotree_sim_servo)
+target_include_directories(test_nodes PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 # The example plugins, loaded by test_task_plugin.cpp.
 foreach(plugin custom_nodes task_nodes)
   if(TARGET ${plugin})

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "recording_to_demo.hpp"
+#include "servotree/sim_servo/recording_to_demo.hpp"
 #include "servotree/bt/factory.hpp"
 #include "servotree/nodes/register.hpp"
 #include "servotree/nodes/task_context.hpp"
@@ -35,7 +35,7 @@ inline const servo::Demonstration& recordedDemo(const std::string& block, std::u
   if (it != demos.end()) return it->second;
   const sim::Recording rec = sim::recordExpertEpisode(shapeSorting(), seed, block);
   if (!rec.result.success) throw std::runtime_error("the expert failed to record " + name + ": " + rec.result.failure);
-  return demos.emplace(name, cli::sim_util::toDemonstration(rec, name)).first->second;
+  return demos.emplace(name, sim_servo::toDemonstration(rec, name)).first->second;
 }
 
 inline servo::DemoSet recordedPool(const std::vector<std::string>& blocks, std::uint64_t seed = 0) {

@@ -7,8 +7,8 @@ servotree_add_test(test_variations SOURCES test_variations.cpp LIBS servotree_si
 servotree_add_test(test_sim_physics SOURCES test_physics_fidelity.cpp test_physics_rest.cpp test_expert_tight.cpp test_physics_holding.cpp LIBS servotree_sim)
 # Recording into the demo format needs the servo library's demo store.
 if(TARGET servotree_servo)
-  servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo servotree_nodes)
-  target_include_directories(test_sim_record PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
+  servotree_add_test(test_sim_record SOURCES test_record.cpp LIBS servotree_sim servotree_servo servotree_nodes
+    servotree_sim_servo)
 endif()
 # The record and sim subcommands, run as a user would.
 if(TARGET servotree AND TARGET servotree_servo)
@@ -16,11 +16,6 @@ if(TARGET servotree AND TARGET servotree_servo)
     LIBS servotree_servo)
   add_dependencies(test_sim_cli servotree)
   target_compile_definitions(test_sim_cli PRIVATE SERVOTREE_CLI="$<TARGET_FILE:servotree>")
-endif()
-# Closed-loop servoing through the Robot interface (servo library + simulation).
-if(TARGET servotree_servo)
-  servotree_add_test(test_servo_closed_loop SOURCES test_servo_closed_loop.cpp LIBS servotree_checks)
-  target_include_directories(test_servo_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/cli/sim)
 endif()
 # The tower scene end to end: per-block tower pools and trees/tower.xml, run as a user would.
 if(TARGET servotree AND TARGET servotree_servo)

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "recording_to_demo.hpp"
+#include "servotree/sim_servo/recording_to_demo.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "sim_test_util.hpp"
 
@@ -95,7 +95,7 @@ TEST(Recorder, EachPartMasksItsOwnAnchorAndTheServoTargetsAreWherePrecisionMatte
 }
 
 TEST(Recorder, RecordedDemonstrationLoadsBackIdentical) {
-  const servo::Demonstration demo = cli::sim_util::toDemonstration(smallRecording(), "tri_3");
+  const servo::Demonstration demo = sim_servo::toDemonstration(smallRecording(), "tri_3");
   const fs::path dir = freshDir("tri_3");
   servo::saveDemonstration(demo, dir);
   const servo::Demonstration back = servo::loadDemonstration(dir);
@@ -126,7 +126,7 @@ TEST(Recorder, RecordedDemonstrationLoadsBackIdentical) {
 }
 
 TEST(Recorder, CorruptDemoFolderGivesTheDocumentedError) {
-  const servo::Demonstration demo = cli::sim_util::toDemonstration(smallRecording(), "tri_3_bad");
+  const servo::Demonstration demo = sim_servo::toDemonstration(smallRecording(), "tri_3_bad");
   const fs::path dir = freshDir("tri_3_bad");
   servo::saveDemonstration(demo, dir);
   fs::remove(dir / "rgb" / "000005.png");

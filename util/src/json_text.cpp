@@ -2,10 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "servotree/util/utf8.hpp"
+
 namespace servotree::util {
 
 std::string jsonString(std::string_view text) {
-  return nlohmann::json(std::string(text)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  // Repaired first, one replacement per invalid byte as everywhere else text is made printable;
+  // nlohmann_json then escapes what JSON requires.
+  return nlohmann::json(toValidUtf8(text)).dump();
 }
 
 }  // namespace servotree::util

@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "../json_text.hpp"
+#include "servotree/util/json_text.hpp"
 
 namespace servotree::bt {
 
@@ -11,8 +11,8 @@ TraceFileLogger::TraceFileLogger(Tree& tree, const std::filesystem::path& file)
   if (!out_) throw RuntimeError("cannot write the trace file '" + file.string() + "'");
   tree.applyVisitor([this](const TreeNode& node) {
     if (node_fields_.size() <= node.uid()) node_fields_.resize(node.uid() + 1u);
-    node_fields_[node.uid()] = ",\"uid\":" + std::to_string(node.uid()) + ",\"path\":" + detail::jsonQuote(node.fullPath()) +
-                               ",\"id\":" + detail::jsonQuote(node.registrationName());
+    node_fields_[node.uid()] = ",\"uid\":" + std::to_string(node.uid()) + ",\"path\":" + util::jsonString(node.fullPath()) +
+                               ",\"id\":" + util::jsonString(node.registrationName());
   });
   handle_ = tree.subscribeToStatusChanges(
       [this](Clock::time_point when, const TreeNode& node, NodeStatus previous, NodeStatus status) {

@@ -29,8 +29,8 @@ struct RankingRequest {
   std::vector<std::string> names;     // empty: every demo
 };
 
-/// The learned distance's trained weights as the repository ships them (models/selector.mlp;
-/// models/README.md says how they were made).
+/// The learned distance's trained weights as the repository ships them (weights/selector.mlp;
+/// weights/README.md says how they were made).
 std::filesystem::path shippedWeightFile();
 
 /// distance, weights, objects, part, demos (the rest of a node's ports are its own).

@@ -39,8 +39,6 @@ class JsonObject {
   std::string body_;
 };
 
-/// `text` as a quoted, escaped JSON string.
-std::string jsonString(std::string_view text);
 /// A number as JSON: the shortest round-trip text, or null when not finite.
 std::string jsonNumber(double value);
 /// "21.4": a score or a width for a one-line message (one decimal, "inf" when infinite).

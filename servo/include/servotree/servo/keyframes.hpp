@@ -24,8 +24,12 @@ std::vector<std::size_t> partFrames(const Demonstration& demo, const std::string
 // True for the frame just before a gripper command change (the next frame's command differs).
 bool isBeforeGripperChange(const Demonstration& demo, std::size_t frame);
 
+// The loss threshold at a grasp or a release (about 1.5 mm): the tightest tolerance a keyframe
+// has, and the one that is never relaxed.
+inline constexpr double kTightKeyframeLoss = 0.15;
+
 struct ThresholdParams {
-  double tight = 0.15;     // loss threshold at a grasp/release (about 1.5 mm)
+  double tight = kTightKeyframeLoss;  // loss threshold at a grasp/release
   double loose = 1.0;      // far from one
   double near_m = 0.02;    // TCP path length to the next gripper change counted as "at" it
   double far_m = 0.10;     // path length from which the loose threshold applies

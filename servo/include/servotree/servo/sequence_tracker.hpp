@@ -28,7 +28,7 @@ struct SequenceParams {
   ThresholdParams thresholds;
   // Threshold relaxation (ServoParams::relax_*) applies only to keyframes looser than this; a
   // keyframe at a grasp or a release keeps its own tolerance or fails.
-  double no_relaxation_at_or_below = 0.15;
+  double no_relaxation_at_or_below = kTightKeyframeLoss;
   double replay_tolerance_m = 0.001;      // a replayed waypoint is reached within this
   double replay_tolerance_rad = 0.0087;   // and this (0.5 degree)
   int replay_command_limit = 5;           // commands per waypoint before giving up

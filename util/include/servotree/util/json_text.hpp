@@ -9,7 +9,7 @@
 namespace servotree::util {
 
 /// `text` as a JSON string literal, quotes included: quotes, backslashes and control characters
-/// escaped, invalid UTF-8 replaced by U+FFFD.
+/// escaped, every byte of invalid UTF-8 replaced by U+FFFD (util::toValidUtf8).
 std::string jsonString(std::string_view text);
 
 }  // namespace servotree::util

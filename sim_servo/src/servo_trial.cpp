@@ -1,6 +1,6 @@
-#include "servotree/checks/servo_trial.hpp"
+#include "servotree/sim_servo/servo_trial.hpp"
 
-namespace servotree::checks {
+namespace servotree::sim_servo {
 
 std::vector<std::size_t> servoedKeyframes(const servo::Demonstration& demo, servo::OpticalFlow& flow,
                                           const std::string& part) {
@@ -16,16 +16,6 @@ std::size_t firstServoedKeyframe(const servo::Demonstration& demo, servo::Optica
   const std::vector<std::size_t> frames = servoedKeyframes(demo, flow, part);
   if (frames.empty()) throw std::invalid_argument("demo '" + demo.name + "' part '" + part + "' has no servoed keyframe");
   return frames.front();
-}
-
-robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, int& periods) {
-  robot::MotionReport report;
-  for (int i = 0; i < max_periods; ++i) {
-    report = robot.advance();
-    ++periods;
-    if (report.state != robot::MotionState::kMoving) break;
-  }
-  return report;
 }
 
 sim::SimRobotOptions demoSizedRobot(const servo::Demonstration& demo) {
@@ -58,7 +48,7 @@ TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstratio
     r.reason = start.error;
     return r;
   }
-  const robot::MotionReport reached = advanceUntilSettled(robot, params.max_advances_per_move, periods);
+  const robot::MotionReport reached = sim::advanceUntilSettled(robot, params.max_advances_per_move, periods);
   r.start_reached = reached.state == robot::MotionState::kReached;
   r.start_error_mm = 1000.0 * (world.T_base_tcp().translation() - T_demo.translation()).norm();
   r.start_yaw_error_deg = yawDifferenceDeg(world.T_base_tcp(), T_demo);
@@ -93,7 +83,7 @@ TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstratio
       r.reason = c.error;
       break;
     }
-    const robot::MotionReport m = advanceUntilSettled(robot, params.max_advances_per_move, r.control_periods);
+    const robot::MotionReport m = sim::advanceUntilSettled(robot, params.max_advances_per_move, r.control_periods);
     if (m.state == robot::MotionState::kFault) {
       r.status = "robot fault";
       r.reason = m.message;
@@ -113,4 +103,4 @@ TrialResult runServoTrial(const sim::SceneSpec& scene, const servo::Demonstratio
   return r;
 }
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

@@ -10,9 +10,9 @@
 #include <map>
 #include <vector>
 
-#include "recording_to_demo.hpp"
-#include "servotree/checks/part_replay_trial.hpp"
-#include "servotree/checks/servo_trial.hpp"
+#include "servotree/sim_servo/recording_to_demo.hpp"
+#include "servotree/sim_servo/part_replay_trial.hpp"
+#include "servotree/sim_servo/servo_trial.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "sim_test_util.hpp"
 
@@ -32,7 +32,7 @@ const RecordedDemo& recorded(const std::string& block) {
   if (it != demos.end()) return it->second;
   const sim::Recording rec = sim::recordExpertEpisode(sim::test::shippedScene("shape_sorting"), 0, block);
   EXPECT_TRUE(rec.result.success) << rec.result.failure;
-  RecordedDemo r{cli::sim_util::toDemonstration(rec, block + "_0"), {}};
+  RecordedDemo r{sim_servo::toDemonstration(rec, block + "_0"), {}};
   for (const sim::RecordedFrame& f : rec.frames) r.block_poses.push_back(f.T_base_block);
   return demos.emplace(block, std::move(r)).first->second;
 }
@@ -47,7 +47,7 @@ class SimClosedLoop : public ::testing::TestWithParam<std::string> {};
 TEST_P(SimClosedLoop, FirstKeyframeIsFrameZeroAndSeesTheBlock) {
   const servo::Demonstration& demo = recordDemo(GetParam());
   auto flow = servo::makeOpticalFlow("dis");
-  EXPECT_EQ(checks::firstServoedKeyframe(demo, *flow), 0u);
+  EXPECT_EQ(sim_servo::firstServoedKeyframe(demo, *flow), 0u);
   EXPECT_GT(cv::countNonZero(demo.frames[0].mask), 200);
 }
 
@@ -59,13 +59,13 @@ TEST_P(SimClosedLoop, SeededDisplacementsFromTheFirstKeyframeConvergeWithin2mmAn
   const int trials = 5;
   int ok = 0;
   for (int t = 0; t < trials; ++t) {
-    const checks::TrialOffset offset = checks::trialOffset(0, t, 0.03, 15 * M_PI / 180);
-    const checks::TrialResult r = checks::runServoTrial(scene, demo, 0, block, offset, *flow);
+    const sim_servo::TrialOffset offset = sim_servo::trialOffset(0, t, 0.03, 15 * M_PI / 180);
+    const sim_servo::TrialResult r = sim_servo::runServoTrial(scene, demo, 0, block, offset, *flow);
     ASSERT_TRUE(r.start_reached) << r.status << ": " << r.reason;
     // The start really is displaced: the servo has work to do.
     EXPECT_GT(r.start_error_mm + std::abs(r.start_yaw_error_deg), 1.0);
     EXPECT_LT(r.block_drift_mm, 0.5) << "the arm must not touch the block";
-    const bool success = checks::trialSucceeded(r);
+    const bool success = sim_servo::trialSucceeded(r);
     ok += success;
     std::cout << block << " trial " << t << (success ? " ok: " : " outside 2 mm / 1 deg: ") << r.status << " after "
               << r.steps << " steps, " << r.error_mm << " mm, " << r.yaw_error_deg << " deg " << r.reason << "\n";
@@ -81,23 +81,23 @@ TEST_P(SimClosedLoop, MovedBlockInAnotherSceneIsGraspedAndInsertedAndTightKeyfra
   const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
   const servo::Demonstration& demo = recordDemo(block);
   auto flow = servo::makeOpticalFlow("dis");
-  checks::LiveSceneSpec live;
+  sim_servo::LiveSceneSpec live;
   live.seed_offset = 500;
   live.max_shift_m = 0.02;
   live.max_turn_rad = 20 * M_PI / 180;
-  checks::PartReplayParams params;
+  sim_servo::PartReplayParams params;
   params.demo_block_poses = recorded(block).block_poses;
   for (int t = 0; t < 2; ++t) {
-    const checks::PartReplayResult r =
-        checks::runPartReplayTrial(scene, demo, {"grasp", "insert"}, block, *flow, params, live, 7, t);
+    const sim_servo::PartReplayResult r =
+        sim_servo::runPartReplayTrial(scene, demo, {"grasp", "insert"}, block, *flow, params, live, 7, t);
     EXPECT_EQ(r.verdict, "inserted") << block << " trial " << t << ": " << r.failed_part << " " << r.reason;
     EXPECT_GT(std::hypot(r.block_move.dx_m, r.block_move.dy_m) + std::abs(r.block_move.dyaw_rad), 0.002);
     int tight = 0;
-    for (const checks::KeyframeError& e : r.keyframes) {
+    for (const sim_servo::KeyframeError& e : r.keyframes) {
       if (!e.tight()) continue;
       ++tight;
       EXPECT_DOUBLE_EQ(e.threshold_used, e.threshold) << "a tight keyframe is never relaxed";
-      EXPECT_TRUE(checks::withinTolerance(e))
+      EXPECT_TRUE(sim_servo::withinTolerance(e))
           << block << " trial " << t << " frame " << e.frame << ": converged " << e.error_mm << " mm, "
           << e.yaw_error_deg << " deg off";
     }
@@ -113,19 +113,19 @@ TEST_P(SimClosedLoop, MovedBlockNeverConvergesOutsideTheTolerance) {
   const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
   const servo::Demonstration& demo = recordDemo(block);
   auto flow = servo::makeOpticalFlow("dis");
-  checks::LiveSceneSpec live;
+  sim_servo::LiveSceneSpec live;
   live.seed_offset = 600;
   live.max_shift_m = 0.02;
   live.max_turn_rad = 20 * M_PI / 180;
-  checks::TrialParams params;
+  sim_servo::TrialParams params;
   params.servo.max_threshold = params.threshold;  // a tight keyframe is not relaxed
-  const std::size_t hover = checks::servoedKeyframes(demo, *flow).at(1);
+  const std::size_t hover = sim_servo::servoedKeyframes(demo, *flow).at(1);
   int within = 0;
   for (int t = 0; t < 3; ++t) {
-    const checks::TrialOffset offset = checks::trialOffset(11, t, 0.02, 10 * M_PI / 180);
-    const checks::TrialResult r =
-        checks::runServoTrial(scene, demo, hover, block, offset, *flow, params, live, 11, t);
-    const bool ok = checks::trialSucceeded(r);
+    const sim_servo::TrialOffset offset = sim_servo::trialOffset(11, t, 0.02, 10 * M_PI / 180);
+    const sim_servo::TrialResult r =
+        sim_servo::runServoTrial(scene, demo, hover, block, offset, *flow, params, live, 11, t);
+    const bool ok = sim_servo::trialSucceeded(r);
     within += ok;
     EXPECT_TRUE(ok || !r.converged) << block << " trial " << t << ": converged " << r.error_mm << " mm, "
                                     << r.yaw_error_deg << " deg off";
@@ -138,10 +138,10 @@ TEST(SimPartReplay, CarryDropIsDetectedFromTheGripperWidth) {
   const sim::SceneSpec scene = sim::test::shippedScene("shape_sorting");
   const servo::Demonstration& demo = recordDemo("square");
   auto flow = servo::makeOpticalFlow("dis");
-  checks::PartReplayParams params;
+  sim_servo::PartReplayParams params;
   params.fault = sim::parseFaultSpec("drop:p=1,seed=3");
-  const checks::PartReplayResult r =
-      checks::runPartReplayTrial(scene, demo, {"grasp", "insert"}, "square", *flow, params, {}, 0, 0);
+  const sim_servo::PartReplayResult r =
+      sim_servo::runPartReplayTrial(scene, demo, {"grasp", "insert"}, "square", *flow, params, {}, 0, 0);
   EXPECT_TRUE(r.grasped);
   EXPECT_TRUE(r.dropped);
   EXPECT_EQ(r.verdict, "dropped");

@@ -1,18 +1,10 @@
-// Converts a simulated expert recording (sim::Recording) into a servo::Demonstration, the one
-// on-disk demo format (docs/demo-format.md). Header-only so the record command and its tests share it.
-#pragma once
+#include "servotree/sim_servo/recording_to_demo.hpp"
 
-#include <string>
-
-#include "servotree/servo/demo.hpp"
 #include "servotree/servo/keyframes.hpp"
-#include "servotree/sim/recorder.hpp"
 
-namespace servotree::cli::sim_util {
+namespace servotree::sim_servo {
 
-/// Frames, poses, gripper commands and widths, parts, masks and servo targets, camera model;
-/// keyframes by the format's rule (servo::markKeyframes) and at the end of every expert phase.
-inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std::string& name) {
+servo::Demonstration toDemonstration(const sim::Recording& rec, const std::string& name) {
   servo::Demonstration demo;
   demo.name = name;
   demo.task = rec.scene;
@@ -42,4 +34,4 @@ inline servo::Demonstration toDemonstration(const sim::Recording& rec, const std
   return demo;
 }
 
-}  // namespace servotree::cli::sim_util
+}  // namespace servotree::sim_servo

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "servotree/checks/live_scene.hpp"
+#include "servotree/sim_servo/live_scene.hpp"
 #include "servotree/robot/pose.hpp"
 #include "servotree/servo/demo.hpp"
 #include "servotree/servo/demo_keyframe.hpp"
@@ -22,9 +22,11 @@
 #include "servotree/servo/servo_controller.hpp"
 #include "servotree/sim/rng.hpp"
 #include "servotree/sim/sim_robot.hpp"
+#include "servotree/sim/take_off.hpp"
 #include "servotree/sim/world.hpp"
+#include "servotree/util/seed_mix.hpp"
 
-namespace servotree::checks {
+namespace servotree::sim_servo {
 
 /// The frames a part servoes to, in order (SequenceTracker's plan).
 std::vector<std::size_t> servoedKeyframes(const servo::Demonstration& demo, servo::OpticalFlow& flow,
@@ -42,7 +44,7 @@ struct TrialOffset {
 
 /// Seeded, the same on every platform (sim::Rng).
 inline TrialOffset trialOffset(std::uint64_t seed, int trial, double max_offset_m, double max_yaw_rad) {
-  sim::Rng rng(seed * 0x9E3779B97F4A7C15ull + 7919u * static_cast<std::uint64_t>(trial) + 1);
+  sim::Rng rng(util::spreadSeed(seed) + 7919u * static_cast<std::uint64_t>(trial) + 1);
   TrialOffset o;
   o.dx_m = rng.uniform(-max_offset_m, max_offset_m);
   o.dy_m = rng.uniform(-max_offset_m, max_offset_m);
@@ -51,7 +53,7 @@ inline TrialOffset trialOffset(std::uint64_t seed, int trial, double max_offset_
 }
 
 struct TrialParams {
-  double threshold = 0.15;        ///< loss threshold of the keyframe (the tight one, ~1.5 mm)
+  double threshold = servo::kTightKeyframeLoss;  ///< loss threshold of the keyframe (the tight one)
   servo::ServoParams servo;       ///< KeyframeServo parameters (step limit, relaxation, ...)
   int max_advances_per_move = 200;  ///< control periods allowed for one commanded goal
 };
@@ -78,9 +80,6 @@ inline double yawDifferenceDeg(const Eigen::Isometry3d& a, const Eigen::Isometry
   return robot::wrapAngle(robot::yawOfGripperDown(a) - robot::yawOfGripperDown(b)) * 180.0 / M_PI;
 }
 
-/// Advances until the last command is reached, blocked or faulted (or the period limit).
-robot::MotionReport advanceUntilSettled(sim::SimRobot& robot, int max_periods, int& periods);
-
 /// The options of a trial's robot: its wrist camera renders at the demonstration's image size,
 /// so live and demo frames are compared pixel for pixel.
 sim::SimRobotOptions demoSizedRobot(const servo::Demonstration& demo);
@@ -100,4 +99,4 @@ inline bool trialSucceeded(const TrialResult& r, double max_error_mm = 2.0, doub
   return r.converged && r.error_mm <= max_error_mm && std::abs(r.yaw_error_deg) <= max_yaw_deg;
 }
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

@@ -15,7 +15,7 @@
 #include "servotree/nodes/task_context.hpp"
 #include "servotree/sim/world.hpp"
 
-namespace servotree::cli::eval {
+namespace servotree::sim_servo {
 
 class EpisodeSteps {
  public:
@@ -56,4 +56,4 @@ class EpisodeSteps {
   nlohmann::json next_features_;  // failures reported before the first selection
 };
 
-}  // namespace servotree::cli::eval
+}  // namespace servotree::sim_servo

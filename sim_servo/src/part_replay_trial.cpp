@@ -1,6 +1,8 @@
-#include "servotree/checks/part_replay_trial.hpp"
+#include "servotree/sim_servo/part_replay_trial.hpp"
 
-namespace servotree::checks {
+#include "servotree/sim/block_verdict.hpp"
+
+namespace servotree::sim_servo {
 
 PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const servo::Demonstration& demo,
                                     const std::vector<std::string>& parts, const std::string& object,
@@ -76,12 +78,11 @@ PartReplayResult runPartReplayTrial(const sim::SceneSpec& scene, const servo::De
   world.stepFor(1.5);  // let the block settle before judging
   r.sim_time_s = world.time();
   const sim::BlockStatus s = world.blockStatus(block);
-  if (s.inserted) r.verdict = "inserted";
-  else if (s.inside_box) r.verdict = "wrong_hole";
-  else if (r.dropped) r.verdict = "dropped";
-  else if (!r.grasped) r.verdict = "not_grasped";
-  else r.verdict = "on_table";
+  sim::BlockHistory history;
+  history.dropped = r.dropped;
+  history.not_grasped = !r.grasped;
+  r.verdict = sim::toString(sim::judgeBlock(s, history));
   return r;
 }
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

@@ -14,7 +14,7 @@
 #include "servotree/sim/rng.hpp"
 #include "servotree/sim/world.hpp"
 
-namespace servotree::checks {
+namespace servotree::sim_servo {
 
 /// How the live scene differs from the demo's.
 struct LiveSceneSpec {
@@ -56,4 +56,4 @@ struct LiveScene {
 LiveScene makeLiveScene(const sim::SceneSpec& scene, std::uint64_t demo_seed, int block,
                                const LiveSceneSpec& spec, std::uint64_t seed, int trial);
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

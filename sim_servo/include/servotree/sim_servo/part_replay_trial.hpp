@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "servotree/checks/live_scene.hpp"
-#include "servotree/checks/servo_trial.hpp"
+#include "servotree/sim_servo/live_scene.hpp"
+#include "servotree/sim_servo/servo_trial.hpp"
 #include "servotree/nodes/held_width.hpp"
 #include "servotree/nodes/tracker_driver.hpp"
 #include "servotree/sim/expert.hpp"
 
-namespace servotree::checks {
+namespace servotree::sim_servo {
 
 /// One converged servo keyframe against the truth: for a frame anchored on the object, the TCP
 /// pose that puts the block, where it lies at that moment, where it was against the TCP in the
@@ -30,7 +30,7 @@ struct KeyframeError {
   double threshold_used = 0;    ///< in force when it converged
   double loss = NAN;
   double error_mm = NAN, yaw_error_deg = NAN;
-  bool tight() const { return threshold <= 0.15 + 1e-9; }
+  bool tight() const { return threshold <= servo::kTightKeyframeLoss + 1e-9; }
 };
 
 struct PartReplayResult {
@@ -66,4 +66,4 @@ inline bool withinTolerance(const KeyframeError& e, double max_mm = 2.0, double 
   return e.error_mm <= max_mm && std::abs(e.yaw_error_deg) <= max_deg;
 }
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

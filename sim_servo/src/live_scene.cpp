@@ -1,6 +1,6 @@
-#include "servotree/checks/live_scene.hpp"
+#include "servotree/sim_servo/live_scene.hpp"
 
-namespace servotree::checks {
+namespace servotree::sim_servo {
 
 LiveScene makeLiveScene(const sim::SceneSpec& scene, std::uint64_t demo_seed, int block,
                         const LiveSceneSpec& spec, std::uint64_t seed, int trial) {
@@ -46,4 +46,4 @@ LiveScene makeLiveScene(const sim::SceneSpec& scene, std::uint64_t demo_seed, in
   return live;
 }
 
-}  // namespace servotree::checks
+}  // namespace servotree::sim_servo

@@ -1,6 +1,8 @@
-#include "episode_steps.hpp"
+#include "servotree/sim_servo/episode_steps.hpp"
 
-namespace servotree::cli::eval {
+#include "servotree/sim/block_verdict.hpp"
+
+namespace servotree::sim_servo {
 namespace {
 
 // A block counts as carried when it is this far above where it lay and this close to the TCP
@@ -69,15 +71,17 @@ void EpisodeSteps::open(const nlohmann::json& select) {
 }
 
 std::string EpisodeSteps::verdictOf(const Step& step) const {
-  const bool timed_out = step.reason.find("timeout") != std::string::npos;
+  sim::BlockHistory history;
+  history.out_of_time = step.reason.find("timeout") != std::string::npos;
+  // The block the step carried was held, so it was dropped unless it went in; a step that
+  // carried none did not grasp one.
   for (int b = 0; b < world_.blockCount(); ++b) {
     if (world_.scene().blocks[b].name != step.in_hand) continue;
-    const sim::BlockStatus s = world_.blockStatus(b);
-    if (s.inserted) return "inserted";
-    if (s.inside_box) return "wrong_hole";
-    return timed_out ? "out_of_time" : "dropped";
+    history.dropped = true;
+    return sim::toString(sim::judgeBlock(world_.blockStatus(b), history));
   }
-  return timed_out ? "out_of_time" : "not_grasped";
+  history.not_grasped = true;
+  return sim::toString(sim::judgeBlock(sim::BlockStatus{}, history));
 }
 
 void EpisodeSteps::close() {
@@ -125,4 +129,4 @@ nlohmann::json EpisodeSteps::finish() {
   return steps_;
 }
 
-}  // namespace servotree::cli::eval
+}  // namespace servotree::sim_servo
