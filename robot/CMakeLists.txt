@@ -1,4 +1,5 @@
-# robot/: the Robot interface every task node moves a robot through (DESIGN.md §3.4).
+# robot/: the Robot interface every task node moves a robot through (docs/architecture.md,
+# "The Robot interface").
 # Header-mostly; the small sources hold the workspace check and the gripper-down pose helpers.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core)

@@ -2,6 +2,12 @@
 # sorting episode with its time shares, SelectDemo over 30 demos. Run: build/bin/bench_nodes
 # --help (figures in docs/benchmarks.md). Its own main(): it takes --pool=DIR beside Google
 # Benchmark's flags, and records its pool with the servotree command when it has none.
+# Recover's figures (docs/recover.md, docs/benchmarks.md): records its three demos itself.
+# Run: build/bin/bench_recover --benchmark_counters_tabular=true
+if(TARGET servotree_sim)
+  servotree_add_bench(bench_recover SOURCES bench_recover.cpp LIBS servotree_nodes servotree_sim_servo)
+endif()
+
 if(NOT TARGET servotree_sim OR NOT TARGET servotree)
   return()
 endif()

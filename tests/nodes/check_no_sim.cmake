@@ -1,5 +1,5 @@
-# Fails when the task-node library depends on the simulation (DESIGN.md §3.6: a node sees only
-# what a real robot sees, so nodes/ never links sim/). Run by CTest as
+# Fails when the task-node library depends on the simulation (docs/architecture.md, "The task
+# layer": a node sees only what a real robot sees, so nodes/ never links sim/). Run by CTest as
 #   cmake -DLIBRARY=<libservotree_nodes.so> -DNM=<nm> -DREADELF=<readelf> -DLINKED="a|b|c" -P check_no_sim.cmake
 # Three independent looks, because each alone can miss a case:
 # - LINKED, the targets servotree_nodes links with, followed transitively at configure time:

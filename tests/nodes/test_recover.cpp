@@ -1,13 +1,9 @@
 // Recover in the real simulation: the Bullet world, the EGL wrist camera and grasp demos the
 // expert recorded. Block poses are set and judged here from the simulator's ground truth; the
-// node sees only the wrist camera and the TCP pose. The DISABLED_ tests print the figures of
-// docs/recover.md (run them with --gtest_also_run_disabled_tests --gtest_filter='*Measure*').
+// node sees only the wrist camera and the TCP pose. The figures of docs/recover.md are measured
+// by bench/nodes/bench_recover.cpp.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,22 +11,17 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "recording_to_demo.hpp"
+#include "servotree/sim_servo/recording_to_demo.hpp"
 #include "servotree/bt/factory.hpp"
 #include "servotree/nodes/recover.hpp"
-#include "servotree/nodes/tracker_driver.hpp"
 #include "servotree/robot/pose.hpp"
 #include "servotree/servo/ranking.hpp"
-#include "servotree/servo/sequence_tracker.hpp"
-#include "servotree/servo/table_clusters.hpp"
 #include "servotree/sim/recorder.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
 
 namespace servotree::nodes {
 namespace {
-
-const std::vector<std::string> kBlocks = {"square", "circle", "triangle"};
 
 const sim::SceneSpec& shapeSorting() {
   static const sim::SceneSpec scene = sim::loadScene(std::string(SERVOTREE_SOURCE_DIR) + "/sim/scenes/shape_sorting.json");
@@ -44,7 +35,7 @@ const servo::Demonstration& recordedDemo(const std::string& block) {
   if (auto it = demos.find(block); it != demos.end()) return it->second;
   const sim::Recording rec = sim::recordExpertEpisode(shapeSorting(), 0, block);
   if (!rec.result.success) throw std::runtime_error("the expert failed to record " + block + ": " + rec.result.failure);
-  return demos.emplace(block, cli::sim_util::toDemonstration(rec, block + "_0")).first->second;
+  return demos.emplace(block, sim_servo::toDemonstration(rec, block + "_0")).first->second;
 }
 
 servo::DemoSet poolOf(const std::vector<std::string>& blocks) {
@@ -244,137 +235,6 @@ TEST(Recover, InvalidPortsAreConfigurationErrors) {
   }
   EXPECT_THROW(registerRecover(rig.factory, rig.context), bt::LogicError);
   EXPECT_THROW(registerRecover(rig.factory, nullptr), bt::RuntimeError);
-}
-
-// --- figures for docs/recover.md ------------------------------------------------------------
-
-struct Summary {
-  std::vector<double> values;
-  std::string text() const {
-    if (values.empty()) return "n 0";
-    std::vector<double> v = values;
-    std::sort(v.begin(), v.end());
-    const auto under = std::count_if(v.begin(), v.end(), [](double x) { return x <= Recover::kDefaultMaxScore; });
-    char buffer[128];
-    std::snprintf(buffer, sizeof(buffer), "n %zu, min %.1f, median %.1f, max %.1f, %d under max_score", v.size(), v.front(),
-                  v[v.size() / 2], v.back(), static_cast<int>(under));
-    return buffer;
-  }
-};
-
-// Scenes 0-19, each block with its seed-0 grasp demo alone as the pool: the demo's reprojection
-// score at the home pose with the block where the scene put it and with the block taken off the
-// table; then, from the pose Recover moves to for the block's cluster (found from the home view),
-// with the block there, taken away, and, for every other block's cluster, that block shown where
-// the demo shows its own; and from the pose that puts the block's cluster on the optical axis.
-TEST(Recover, DISABLED_MeasureScoresWhereRecoverRanks) {
-  std::map<std::string, Summary> home, home_absent, aligned, aligned_absent, other, centred;
-  int refused = 0;
-  for (std::uint64_t seed = 0; seed < 20; ++seed)
-    for (const std::string& b : kBlocks) {
-      Rig rig(seed, poolOf({b}));
-      const std::string demo = b + "_0";
-      const servo::DemoSet& pool = rig.context->pool;
-      const std::optional<Eigen::Vector2d> ray = foregroundRay(pool.target(0, 0));
-      ASSERT_TRUE(ray);
-      const robot::Observation o = rig.robot->observe();
-      const Eigen::Isometry3d T_obs = o.T_base_tcp;
-      home[b].values.push_back(rig.scoreNow(demo));
-      const std::vector<servo::TableCluster> clusters =
-          servo::findTableClusters(servo::rgbdView(o), T_obs * o.T_tcp_cam);
-      const auto clusterOf = [&](const std::string& block) -> const servo::TableCluster* {
-        const Eigen::Vector2d p = rig.world->blockPose(rig.block(block)).translation().head<2>();
-        for (const servo::TableCluster& c : clusters)
-          if ((c.centroid_base.head<2>() - p).norm() < 0.02) return &c;
-        return nullptr;
-      };
-      const Eigen::Isometry3d kept = rig.world->blockPose(rig.block(b));
-      for (const std::string& o_block : kBlocks) {
-        const servo::TableCluster* c = clusterOf(o_block);
-        if (o_block == b || !c) continue;
-        const auto T = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, *ray, c->centroid_base);
-        if (T && rig.moveTcp(*T)) other[b].values.push_back(rig.scoreNow(demo));
-      }
-      const servo::TableCluster* mine = clusterOf(b);
-      rig.moveTcp(T_obs);
-      rig.placeBlock(b, 0.95, 0.50);
-      home_absent[b].values.push_back(rig.scoreNow(demo));
-      rig.world->placeBlock(rig.block(b), kept);
-      rig.world->stepFor(0.2);
-      if (!mine) continue;
-      // The simpler rule for comparison: the cluster on the optical axis.
-      const auto T_centre = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, Eigen::Vector2d::Zero(), mine->centroid_base);
-      if (T_centre && rig.moveTcp(*T_centre)) centred[b].values.push_back(rig.scoreNow(demo));
-      const auto T = poseShowingPointAlongRay(T_obs, o.T_tcp_cam, *ray, mine->centroid_base);
-      if (!T || !rig.moveTcp(*T)) {
-        ++refused;
-        continue;
-      }
-      aligned[b].values.push_back(rig.scoreNow(demo));
-      rig.placeBlock(b, 0.95, 0.50);
-      aligned_absent[b].values.push_back(rig.scoreNow(demo));
-    }
-  for (const std::string& b : kBlocks) {
-    std::printf("%s_0 at home: block there %s | block gone %s\n", b.c_str(), home[b].text().c_str(),
-                home_absent[b].text().c_str());
-    std::printf("%s_0 at its cluster's pose: block there %s | block gone %s | another block there %s\n", b.c_str(),
-                aligned[b].text().c_str(), aligned_absent[b].text().c_str(), other[b].text().c_str());
-    std::printf("%s_0 with the block's cluster on the optical axis instead: %s\n", b.c_str(), centred[b].text().c_str());
-  }
-  std::printf("cluster poses refused (workspace, joint limits): %d\n", refused);
-}
-
-// A block dropped at table positions outside (or at the edge of) the home view, the arm 16 cm
-// above it; Recover with the three seed-0 demos, restricted to the dropped block's object as a
-// tree would after a drop; then the grasp part of the demo it reports, replayed from there.
-TEST(Recover, DISABLED_MeasureRecoverThenGrasp) {
-  const std::vector<Eigen::Vector2d> spots = {{0.30, 0.08}, {0.33, 0.09}, {0.36, 0.10},
-                                              {0.36, -0.44}, {0.42, -0.45}, {0.30, -0.42}};
-  int trials = 0, found = 0, right_demo = 0, in_view = 0, held = 0;
-  for (std::size_t k_block = 0; k_block < kBlocks.size(); ++k_block)
-    for (std::size_t k = 0; k < spots.size(); ++k) {
-      const std::string& b = kBlocks[k_block];
-      Rig rig(0, poolOf(kBlocks));
-      rig.placeBlock(b, spots[k].x(), spots[k].y(), 0.4 * static_cast<double>(k) + static_cast<double>(k_block));
-      const int home_px = rig.pixelsOf(b);
-      if (!rig.moveTcp(Eigen::Vector3d(spots[k].x(), spots[k].y(), 0.16))) continue;
-      bt::Tree tree = rig.factory.createTreeFromText(recoverTree("objects=\"" + b + "\""));
-      int ticks = 0;
-      bt::NodeStatus status = bt::NodeStatus::RUNNING;
-      while (status == bt::NodeStatus::RUNNING && ticks < 3000) {
-        status = tree.tickOnce();
-        ++ticks;
-      }
-      ++trials;
-      const auto bb = tree.rootBlackboard();
-      std::printf("%-8s at (%.2f, %.2f), %3d px at home: %s after %d ticks, %d clusters", b.c_str(), spots[k].x(),
-                  spots[k].y(), home_px, std::string(bt::toString(status)).c_str(), ticks, bb->get<int>("clusters_visited"));
-      if (status != bt::NodeStatus::SUCCESS) {
-        std::printf(": %s\n", bb->get<std::string>("reason").c_str());
-        continue;
-      }
-      ++found;
-      const std::string demo = bb->get<std::string>("demo");
-      const int px = rig.pixelsOf(b);
-      right_demo += demo == b + "_0";
-      in_view += px > 300;
-      std::printf(", %s %.1f, %d px", demo.c_str(), bb->get<double>("score"), px);
-      const servo::Demonstration full = rig.context->pool.loadFull(*rig.context->pool.find(demo));
-      servo::SequenceTracker tracker(full, "grasp", *rig.context->flow, rig.context->sequence);
-      TrackerDriver driver(*rig.robot, tracker);
-      DriverTick t;
-      for (int i = 0; i < 1500; ++i) {
-        t = driver.tick();
-        if (t.done() || t.failed()) break;
-      }
-      for (int i = 0; i < 10; ++i) rig.robot->advance();
-      const double width_m = rig.robot->observe().gripper_width_m;
-      const bool ok = t.done() && rig.context->holding(width_m);
-      held += ok;
-      std::printf("; grasp part %s\n", ok ? "holds it" : (t.error.empty() ? "closed on nothing" : t.error.c_str()));
-    }
-  std::printf("%d drops: Recover found %d (the right demo %d, in view %d); the grasp part then held %d\n", trials, found,
-              right_demo, in_view, held);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// What every task node shares (DESIGN.md §3.6): the robot, the demonstration pool, the optical
-// flow, the servo and selection parameters, the episode's seed and a place to report steps.
+// What every task node shares (docs/architecture.md, "The task layer"): the robot, the
+// demonstration pool, the optical flow, the servo and selection parameters, the episode's seed
+// and a place to report steps.
 // Handed to the nodes when they are registered (registerTaskNodes); a plugin's nodes get the same
 // object through SERVOTREE_REGISTER_TASK_NODES (task_plugin.hpp). No global state: two trees
 // with two contexts drive two robots.

@@ -1,5 +1,5 @@
 // Helpers for the 5-DoF "gripper pointing down" poses the shape-sorting task commands
-// (position + yaw about the base z axis, DESIGN.md §3.4).
+// (position + yaw about the base z axis; docs/architecture.md, "The Robot interface").
 #pragma once
 
 #include <Eigen/Geometry>

@@ -1,6 +1,7 @@
-// The Robot interface (DESIGN.md §3.4): the one way task nodes observe and move an arm with a
-// parallel gripper and a wrist RGB-D camera, whether simulated (servotree_sim) or real.
-// Execution model (§3.5): a node commands a target, then calls advance() once per control step.
+// The Robot interface (docs/architecture.md, "The Robot interface"): the one way task nodes
+// observe and move an arm with a parallel gripper and a wrist RGB-D camera, whether simulated
+// (servotree_sim) or real. Execution model (docs/architecture.md, "Execution model"): a node
+// commands a target, then calls advance() once per control step.
 #pragma once
 
 #include <Eigen/Geometry>
