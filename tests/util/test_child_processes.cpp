@@ -148,3 +148,19 @@ TEST(ChildProcesses, IdleCallbackRunsWhileChildrenWork) {
       [](std::size_t, const ChildEnd&) { return true; });
   EXPECT_GE(idle, 3);
 }
+
+TEST(ChildProcesses, EachEndCarriesTheChildsWallTime) {
+  std::map<std::size_t, ChildEnd> ends;
+  runInChildProcesses(
+      1, ChildPoolOptions{},
+      [](std::size_t, int) {
+        ::usleep(100000);
+        return 0;
+      },
+      [&](std::size_t task, const ChildEnd& end) {
+        ends[task] = end;
+        return true;
+      });
+  EXPECT_GE(ends[0].wallSeconds(), 0.1);
+  EXPECT_LT(ends[0].wallSeconds(), 30.0);
+}

@@ -43,3 +43,15 @@ TEST(ProgressLine, OnATerminalTheLineIsRedrawnAndErasedInPlace) {
   line.erase();  // nothing shown: nothing to erase
   EXPECT_EQ(out.str(), "\r\033[K1/3\r\033[K2/3\r\033[K");
 }
+
+TEST(ProgressLine, AKeptLineEndsAndStaysAboveWhatFollows) {
+  std::ostringstream terminal, log;
+  ProgressLine on_terminal(terminal, true), in_log(log, false);
+  for (ProgressLine* line : {&on_terminal, &in_log}) {
+    line->show("3/3");
+    line->keep();
+    line->keep();  // once only
+  }
+  EXPECT_EQ(terminal.str(), "\r\033[K3/3\n");
+  EXPECT_EQ(log.str(), "3/3\n");
+}

@@ -38,6 +38,7 @@ struct Child {
   pid_t pid = -1;
   int fd = -1;  // the read end of the child's report pipe
   std::string report;
+  std::chrono::steady_clock::time_point started;
 };
 
 // In the child: dies with the parent, then runs the task and exits without the parent's
@@ -58,6 +59,13 @@ struct Child {
   ::_exit(status);
 }
 
+ChildEnd notStarted() {
+  ChildEnd end;
+  end.report = std::string("cannot start a child process: ") + std::strerror(errno);
+  end.started = end.ended = std::chrono::steady_clock::now();
+  return end;
+}
+
 ChildEnd reap(Child& child) {
   ::close(child.fd);
   child.fd = -1;
@@ -66,6 +74,8 @@ ChildEnd reap(Child& child) {
   }
   ChildEnd end;
   end.report = std::move(child.report);
+  end.started = child.started;
+  end.ended = std::chrono::steady_clock::now();
   if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);
   else if (WIFEXITED(status)) end.exit_status = WEXITSTATUS(status);
   return end;
@@ -86,7 +96,7 @@ std::size_t runInChildProcesses(std::size_t count, const ChildPoolOptions& optio
       const std::size_t task = next++;
       int fds[2];
       if (::pipe(fds) != 0) {
-        more = ended(task, ChildEnd{-1, 0, std::string("cannot start a child process: ") + std::strerror(errno)});
+        more = ended(task, notStarted());
         continue;
       }
       // The read end is the parent's alone (close-on-exec, and closed in every later child);
@@ -94,6 +104,7 @@ std::size_t runInChildProcesses(std::size_t count, const ChildPoolOptions& optio
       ::fcntl(fds[0], F_SETFD, FD_CLOEXEC);
       std::cout.flush();
       std::cerr.flush();
+      const auto started = std::chrono::steady_clock::now();
       const pid_t pid = ::fork();
       if (pid == 0) {
         ::close(fds[0]);
@@ -103,10 +114,10 @@ std::size_t runInChildProcesses(std::size_t count, const ChildPoolOptions& optio
       ::close(fds[1]);
       if (pid < 0) {
         ::close(fds[0]);
-        more = ended(task, ChildEnd{-1, 0, std::string("cannot start a child process: ") + std::strerror(errno)});
+        more = ended(task, notStarted());
         continue;
       }
-      running.push_back({task, pid, fds[0], {}});
+      running.push_back({task, pid, fds[0], {}, started});
     }
     if (running.empty()) break;
 

@@ -51,6 +51,11 @@ void ProgressLine::show(const std::string& text) {
   }
 }
 
+void ProgressLine::keep() {
+  if (in_place_ && shown_) out_ << "\n" << std::flush;
+  shown_ = false;
+}
+
 void ProgressLine::erase() {
   if (in_place_ && shown_) out_ << "\r\033[K" << std::flush;
   shown_ = false;

@@ -15,6 +15,11 @@ struct ChildEnd {
   int exit_status = -1;  ///< the status it exited with; -1 when it did not exit (a signal)
   int signal = 0;        ///< the signal that ended it; 0 when it exited
   std::string report;    ///< everything it wrote to its report descriptor
+  std::chrono::steady_clock::time_point started;  ///< when it was forked
+  std::chrono::steady_clock::time_point ended;    ///< when its end was seen
+
+  /// Its wall time, from the fork to its end.
+  double wallSeconds() const { return std::chrono::duration<double>(ended - started).count(); }
 
   bool exitedWith(int status) const { return signal == 0 && exit_status == status; }
   /// "exited with status 3", "killed by signal 9 (Killed)".

@@ -33,6 +33,8 @@ class ProgressLine {
   void show(const std::string& text);
   /// On a terminal, erases the line shown (before other output to the same terminal).
   void erase();
+  /// On a terminal, ends the line shown so that it stays above what follows.
+  void keep();
 
  private:
   std::ostream& out_;

@@ -5,11 +5,12 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-namespace servotree::cli::eval {
+namespace servotree::eval {
 
 /// A named set of blackboard values (`--variant rep:distance=reprojection`).
 struct Variant {
@@ -45,24 +46,14 @@ struct EvalConfig {
   std::vector<std::pair<std::uint64_t, int>> shardEpisodes() const;
 
   nlohmann::json toJson() const;
-  /// Throws std::invalid_argument naming the field that is missing or wrong.
+  /// Throws std::invalid_argument "not an evaluation configuration: ..." when `j` is not one:
+  /// a missing field is named; a field of the wrong type gets nlohmann's message, which does not
+  /// name it.
   static EvalConfig fromJson(const nlohmann::json& j);
 };
-
-/// "A-B" (both included), "A,B,C" or a mix ("1000-1049,1100"); false with `error` set.
-bool parseSeeds(const std::string& text, std::vector<std::uint64_t>& seeds, std::string& error);
-/// "NAME:key=value,key=value"; false with `error` set.
-bool parseVariant(const std::string& text, Variant& variant, std::string& error);
-/// "I/N" with 1 <= I <= N; false with `error` set.
-bool parseShard(const std::string& text, Shard& shard, std::string& error);
-/// The key of "key=value"; empty if there is no '='.
-std::string settingKey(const std::string& setting);
 
 /// The fields in which two configurations differ ("seeds", "variants", ...), shard included
 /// only when `with_shard`.
 std::vector<std::string> differences(const EvalConfig& a, const EvalConfig& b, bool with_shard);
 
-/// Hash (hex) of the tree file's text and of every file it includes, recursively.
-std::string hashTreeFiles(const std::string& tree_file);
-
-}  // namespace servotree::cli::eval
+}  // namespace servotree::eval
