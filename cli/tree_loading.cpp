@@ -31,4 +31,13 @@ std::string loadTreeFile(bt::BehaviorTreeFactory& factory, const std::string& fi
 
 void reportError(const std::exception& error) { std::cerr << error.what() << "\n"; }
 
+std::set<std::string> treeBlackboardKeys(const std::string& file, const std::string& tree_id) {
+  auto factory = makeFactory({});
+  const std::string id = loadTreeFile(*factory, file, tree_id);
+  auto blackboard = bt::Blackboard::create();
+  const bt::Tree tree = factory->createTree(id, blackboard);
+  const std::vector<std::string> keys = blackboard->getKeys();
+  return {keys.begin(), keys.end()};
+}
+
 }  // namespace servotree::cli

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ std::unique_ptr<bt::BehaviorTreeFactory> makeFactory(const std::vector<std::stri
 
 /// Registers `file` and returns the ID to run: `requested` if given, else the main tree.
 std::string loadTreeFile(bt::BehaviorTreeFactory& factory, const std::string& file, const std::string& requested);
+
+/// The root blackboard keys the ports of tree `tree_id` of `file` read or write (a SubTree's
+/// remapped ports included). Throws as loadTreeFile() does.
+std::set<std::string> treeBlackboardKeys(const std::string& file, const std::string& tree_id);
 
 /// Prints the message of an exception from loading or running a tree to stderr.
 void reportError(const std::exception& error);

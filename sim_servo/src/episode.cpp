@@ -7,7 +7,9 @@
 #include "servotree/servo/colour_balance.hpp"
 #include "servotree/servo/ranking.hpp"
 #include "servotree/servo/stage_clock.hpp"
+#include "servotree/sim/camera.hpp"
 #include "servotree/sim/sim_robot.hpp"
+#include "servotree/sim/variations.hpp"
 #include "servotree/sim/world.hpp"
 #include "servotree/sim_servo/episode_steps.hpp"
 #include "servotree/sim_servo/episode_video.hpp"
@@ -34,6 +36,18 @@ std::string EpisodeResult::toJson() const {
   json << "\n  },\n  \"inserted\": " << inserted << ",\n  \"time_split_s\": " << time_split.dump()
        << ",\n  \"steps\": " << steps.dump() << "\n}\n";
   return json.str();
+}
+
+void checkEpisodeSettings(const std::string& scene, const std::string& depth_noise, const std::string& colour_balance,
+                          const std::vector<std::string>& vary) {
+  try {
+    (void)sim::loadScene(sim::resolveScenePath(scene));
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("--scene " + scene + ": " + e.what());
+  }
+  (void)sim::parseDepthNoise(depth_noise);
+  (void)servo::parseColourBalance(colour_balance);
+  for (const std::string& v : vary) (void)sim::parseVariationOverlay(v);
 }
 
 SimulatedEpisode::SimulatedEpisode(const sim::SceneSpec& scene, const fs::path& pool_dir, const EpisodeOptions& options,

@@ -42,6 +42,12 @@ struct EpisodeOptions {
   bool features = false;
 };
 
+/// Checks what an episode would check of the live scene and its settings before anything
+/// runs: the scene loads, and the depth noise, the colour balance and each variation parse.
+/// Throws std::invalid_argument (or sim::SceneError for the scene) saying what is wrong.
+void checkEpisodeSettings(const std::string& scene, const std::string& depth_noise, const std::string& colour_balance,
+                          const std::vector<std::string>& vary);
+
 /// One block's verdict at the end.
 struct BlockOutcome {
   std::string block;
