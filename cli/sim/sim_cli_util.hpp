@@ -1,13 +1,43 @@
 // Helpers shared by the simulation subcommands (header-only: cli/ builds cli/sim/cmd_*.cpp).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <iostream>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "command.hpp"
+#include "servotree/util/seed_list.hpp"
+
 namespace servotree::cli::sim_util {
+
+/// A non-negative decimal seed (util::parseSeed, the one every command reads seeds with).
+using util::parseSeed;
+
+/// An optional non-negative decimal integer: true and `value` unset for empty text, true and
+/// `value` set for a seed, false for anything else.
+inline bool parseOptionalSeed(const std::string& text, std::optional<std::uint64_t>& value) {
+  std::uint64_t v = 0;
+  if (text.empty()) return true;
+  if (!parseSeed(text, v)) return false;
+  value = v;
+  return true;
+}
+
+/// A whole finite decimal number ("0.03", "1e-2"); false for anything else.
+inline bool parseNumber(const std::string& text, double& value) {
+  try {
+    std::size_t used = 0;
+    value = std::stod(text, &used);
+    return used == text.size() && std::isfinite(value);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 /// "256x256" -> width, height; false when malformed or outside 16..4096.
 inline bool parseResolution(const std::string& text, int& width, int& height) {
@@ -24,13 +54,6 @@ inline bool parseResolution(const std::string& text, int& width, int& height) {
   return width >= 16 && width <= 4096 && height >= 16 && height <= 4096;
 }
 
-/// A non-negative decimal seed; false when malformed.
-inline bool parseSeed(const std::string& text, std::uint64_t& seed) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19) return false;
-  seed = std::stoull(text);
-  return true;
-}
-
 /// Writes an RGB (not BGR) image; throws std::runtime_error naming the file on failure.
 inline void writeRgb(const std::string& path, const cv::Mat& rgb) {
   cv::Mat bgr;
@@ -42,6 +65,12 @@ inline void writeRgb(const std::string& path, const cv::Mat& rgb) {
     ok = false;
   }
   if (!ok) throw std::runtime_error(path + ": cannot write image (check the folder and the extension)");
+}
+
+/// Prints "COMMAND: MESSAGE" on standard error and returns `status` (invalid input unless told).
+inline int complain(const std::string& command, const std::string& message, int status = kInvalidInput) {
+  std::cerr << command << ": " << message << "\n";
+  return status;
 }
 
 }  // namespace servotree::cli::sim_util

@@ -57,10 +57,6 @@ class DemoSource {
   std::vector<Eigen::Isometry3d> block_poses_;
 };
 
-std::uint64_t sceneSeed(const ServoCheckOptions& options, std::uint64_t trial) {
-  return options.scene_per_trial ? options.seed + trial : options.seed;
-}
-
 LiveSceneSpec liveFor(const ServoCheckOptions& options, std::uint64_t trial, std::uint64_t scene_seed) {
   LiveSceneSpec spec = options.live;
   if (options.live_seed)
@@ -83,20 +79,30 @@ std::size_t frameFor(const servo::Demonstration& demo, servo::OpticalFlow& flow,
   return keyframes[*options.keyframe];
 }
 
-}  // namespace
-
-std::string PartCheckReport::partList() const {
-  std::string list;
-  for (const std::string& p : options.parts) list += (list.empty() ? "" : ",") + p;
-  return list;
-}
-
-ServoCheckReport runServoCheck(const sim::SceneSpec& scene, servo::OpticalFlow& flow, const ServoCheckOptions& options,
-                               const std::function<void(const ServoCheckTrial&)>& on_trial) {
-  ServoCheckReport report;
+// A report of `options` on `scene` with no trial yet.
+template <typename Report>
+Report emptyReport(const sim::SceneSpec& scene, const servo::OpticalFlow& flow, const ServoCheckOptions& options) {
+  Report report;
   report.scene = scene.name;
   report.flow = flow.spec().toString();
   report.options = options;
+  return report;
+}
+
+// A trial's number and scene seed, filled in.
+template <typename Trial>
+Trial numberedTrial(const ServoCheckOptions& options, std::uint64_t t) {
+  Trial trial;
+  trial.trial = t;
+  trial.scene_seed = options.scene_per_trial ? options.seed + t : options.seed;
+  return trial;
+}
+
+}  // namespace
+
+ServoCheckReport runServoCheck(const sim::SceneSpec& scene, servo::OpticalFlow& flow, const ServoCheckOptions& options,
+                               const std::function<void(const ServoCheckTrial&)>& on_trial) {
+  auto report = emptyReport<ServoCheckReport>(scene, flow, options);
   TrialParams params;
   params.threshold = options.threshold;
   params.servo.match = options.match;
@@ -106,9 +112,7 @@ ServoCheckReport runServoCheck(const sim::SceneSpec& scene, servo::OpticalFlow& 
   std::vector<double> steps_ok, steps_all, err_mm, yaw_deg;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t t = 0; t < options.trials; ++t) {
-    ServoCheckTrial trial;
-    trial.trial = t;
-    trial.scene_seed = sceneSeed(options, t);
+    auto trial = numberedTrial<ServoCheckTrial>(options, t);
     const servo::Demonstration& demo = demos.demoFor(trial.scene_seed);
     trial.frame = frameFor(demo, flow, options);
     trial.offset = trialOffset(options.seed, static_cast<int>(t), options.max_offset_m, options.max_yaw_deg * M_PI / 180);
@@ -137,19 +141,14 @@ ServoCheckReport runServoCheck(const sim::SceneSpec& scene, servo::OpticalFlow& 
 
 PartCheckReport runPartCheck(const sim::SceneSpec& scene, servo::OpticalFlow& flow, const ServoCheckOptions& options,
                              const std::function<void(const PartCheckTrial&)>& on_trial) {
-  PartCheckReport report;
-  report.scene = scene.name;
-  report.flow = flow.spec().toString();
-  report.options = options;
+  auto report = emptyReport<PartCheckReport>(scene, flow, options);
   PartReplayParams params;
   params.sequence.servo.match = options.match;
   DemoSource demos(scene, options);
   std::map<std::string, std::vector<double>> tight_err_mm, tight_yaw_deg;  // by anchor
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t t = 0; t < options.trials; ++t) {
-    PartCheckTrial trial;
-    trial.trial = t;
-    trial.scene_seed = sceneSeed(options, t);
+    auto trial = numberedTrial<PartCheckTrial>(options, t);
     const servo::Demonstration& demo = demos.demoFor(trial.scene_seed);
     params.demo_block_poses = demos.blockPoses();
     if (options.fault) {

@@ -1,5 +1,5 @@
 servotree_add_test(test_sim
-  SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp test_expert_tower.cpp
+  SOURCES test_shapes.cpp test_scene.cpp test_world.cpp test_kinematics.cpp test_sim_robot.cpp test_renderer.cpp test_expert_tower.cpp test_snapshot.cpp
   LIBS servotree_sim)
 # The robustness variations: appearance, objects, seeds and bad input.
 servotree_add_test(test_variations SOURCES test_variations.cpp LIBS servotree_sim)

@@ -102,8 +102,6 @@ struct PartCheckReport {
   std::vector<TightKeyframeErrors> tight_errors;  ///< per anchor that had tight keyframes, by name
   double wall_s = 0;
 
-  /// The parts joined by commas ("grasp,insert").
-  std::string partList() const;
   /// The block went in through its own hole in at least 95 % of the trials.
   bool passed() const { return 100.0 * inserted >= 95.0 * static_cast<double>(trials.size()); }
 };
