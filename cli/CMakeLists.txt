@@ -13,7 +13,7 @@ foreach(part robot servo sim)
 endforeach()
 # Helpers of the commands, not commands of their own: record's pools, run's simulated episode.
 if(TARGET servotree_sim)
-  target_sources(servotree PRIVATE sim/pool_printing.cpp sim/default_pool.cpp sim/sim_episode.cpp)
+  target_sources(servotree PRIVATE sim/pool_printing.cpp sim/default_pool.cpp sim/record_pool_form.cpp sim/sim_episode.cpp)
   target_link_libraries(servotree PRIVATE servotree_sim_servo)
   # The evaluation's commands (docs/eval.md); the eval library runs, scores and summarises.
   find_package(nlohmann_json 3 REQUIRED)

@@ -131,4 +131,14 @@ bool parseLong(const std::string& text, long& value) {
   return end && *end == '\0';
 }
 
+std::vector<std::string> withJobsSpelledOut(const std::vector<std::string>& raw) {
+  std::vector<std::string> args;
+  for (const std::string& a : raw) {
+    if (a == "-j") args.push_back("--jobs");
+    else if (a.size() > 2 && a.compare(0, 2, "-j") == 0) args.insert(args.end(), {"--jobs", a.substr(2)});
+    else args.push_back(a);
+  }
+  return args;
+}
+
 }  // namespace servotree::cli

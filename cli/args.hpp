@@ -43,6 +43,10 @@ class ArgParser {
   std::vector<Spec> specs_;
 };
 
+/// `args` with `-j N` and `-jN` spelled `--jobs N`: how everyone writes a worker count, for a
+/// parser that knows long options only.
+std::vector<std::string> withJobsSpelledOut(const std::vector<std::string>& args);
+
 /// Parses a whole decimal number for an option; false if `text` is not one.
 bool parseLong(const std::string& text, long& value);
 

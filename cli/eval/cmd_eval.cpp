@@ -20,17 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using eval::EvalConfig;
 
-// `-j N` is how everyone spells a worker count; the parser knows long options only.
-std::vector<std::string> withJobsSpelledOut(const std::vector<std::string>& raw) {
-  std::vector<std::string> args;
-  for (const std::string& a : raw) {
-    if (a == "-j") args.push_back("--jobs");
-    else if (a.size() > 2 && a.compare(0, 2, "-j") == 0) args.insert(args.end(), {"--jobs", a.substr(2)});
-    else args.push_back(a);
-  }
-  return args;
-}
-
 int runEval(const std::vector<std::string>& raw_args) {
   EvalConfig config;
   eval::EvalOptions texts;

@@ -8,7 +8,7 @@
 
 #include "args.hpp"
 #include "command.hpp"
-#include "pool_printing.hpp"
+#include "record_args.hpp"
 #include "servotree/sim/renderer.hpp"
 #include "servotree/sim/variations.hpp"
 #include "servotree/sim_servo/demo_recording.hpp"
@@ -19,76 +19,15 @@
 namespace servotree::cli {
 namespace {
 
-struct RecordArgs {
-  std::string scene = "shape_sorting", object, seed = "0", out, resolution, video, depth_noise = "off";
-  std::vector<std::string> vary;
-  bool overwrite = false, keep_failed = false;
-  std::string seeds, objects, jobs;  // a pool
-  bool dry_run = false;
-  sim::DepthNoiseSpec noise;
-};
-
-int fail(int status, const std::string& message) {
-  std::cerr << "servotree record: " << message << "\n";
-  return status;
-}
-int invalid(const std::string& message) { return fail(kInvalidInput, message); }
-
-// "WxH", or the scene's wrist camera size when none was given. False when malformed.
-bool resolutionFor(const sim::SceneSpec& scene, const std::string& text, int& width, int& height) {
-  if (!text.empty()) return sim_util::parseResolution(text, width, height);
-  width = scene.wrist_camera.width_px;
-  height = scene.wrist_camera.height_px;
-  return true;
-}
-
-int runPool(const RecordArgs& a, bool seeds_given) {
-  if (a.out.empty()) return invalid("--out is required");
-  if (!seeds_given) return invalid("--objects needs --seeds (e.g. --seeds 0-9)");
-  std::vector<std::uint64_t> seeds;
-  std::string error;
-  if (!util::parseSeedList(a.seeds, seeds, error)) return invalid("--seeds '" + a.seeds + "': " + error);
-  long workers = 1;
-  if (!a.jobs.empty() && (!parseLong(a.jobs, workers) || workers < 1 || workers > 256))
-    return invalid("-j '" + a.jobs + "' is not a number of workers from 1 to 256");
-  sim_servo::PoolRequest request{a.out, {}, {}, static_cast<int>(workers), a.dry_run};
-  try {
-    const sim::SceneSpec scene = sim::loadScene(sim::resolveScenePath(a.scene));
-    // A pool's index does not record variations, so a rerun could not tell varied demos from
-    // nominal ones: pools are recorded in the nominal scene.
-    if (!scene.variations.empty())
-      return invalid(scene.source + " has variations; a pool is recorded in the nominal scene (record one varied demo "
-                     "with --object and --seed)");
-    if (!resolutionFor(scene, a.resolution, request.settings.width_px, request.settings.height_px))
-      return invalid("--resolution '" + a.resolution + "' is not WxH with 16..4096 pixels");
-    request.settings.scene = scene.name;
-    request.settings.depth_noise = a.noise.enabled;
-    // Without a device to render with the set-up is invalid, which no expert episode can fix.
-    if (const std::string problem = a.dry_run ? "" : sim_servo::renderingProblem(scene); !problem.empty())
-      return invalid(problem);
-    std::vector<std::string> objects;
-    const std::string objects_text = a.objects.empty() ? "all" : a.objects;
-    if (!sim_servo::parseObjectList(objects_text, scene, objects, error))
-      return invalid("--objects '" + objects_text + "': " + error);
-    request.jobs = sim_servo::makeJobs(seeds, objects);
-    PoolPrinter printer;
-    return printer.report(sim_servo::recordPool(scene, request, printer));
-  } catch (const sim::SceneError& e) {
-    return invalid(e.what());
-  } catch (const std::exception& e) {
-    return fail(kFailure, e.what());
-  }
-}
-
 int runOne(const RecordArgs& a) {
   std::uint64_t seed = 0;
   sim_servo::DemoRecordingOptions options;
-  if (a.object.empty() || a.out.empty()) return invalid("--object and --out are required");
-  if (!util::parseSeed(a.seed, seed)) return invalid("--seed '" + a.seed + "' is not a non-negative integer");
+  if (a.object.empty() || a.out.empty()) return invalidRecordInput("--object and --out are required");
+  if (!util::parseSeed(a.seed, seed)) return invalidRecordInput("--seed '" + a.seed + "' is not a non-negative integer");
   if (!a.resolution.empty() && !sim_util::parseResolution(a.resolution, options.record.width_px, options.record.height_px))
-    return invalid("--resolution '" + a.resolution + "' is not WxH with 16..4096 pixels");
+    return invalidRecordInput("--resolution '" + a.resolution + "' is not WxH with 16..4096 pixels");
   if (std::filesystem::exists(a.out) && !a.overwrite)
-    return invalid(a.out + " already exists (pass --overwrite to replace it)");
+    return invalidRecordInput(a.out + " already exists (pass --overwrite to replace it)");
   try {
     const sim::SceneSpec scene = sim::loadVariedScene(a.scene, a.vary);
     scene.blockIndex(a.object);  // unknown object: SceneError listing the blocks
@@ -112,7 +51,7 @@ int runOne(const RecordArgs& a) {
     // A bad scene or --vary, a video that cannot be written, no GL device: input and set-up.
     const bool input = dynamic_cast<const sim::SceneError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e) ||
                        dynamic_cast<const sim::RenderError*>(&e);
-    return fail(input ? kInvalidInput : kFailure, e.what());
+    return failRecord(input ? kInvalidInput : kFailure, e.what());
   }
 }
 
@@ -148,19 +87,13 @@ ArgParser recordParser(RecordArgs& a) {
 }
 
 int runRecord(const std::vector<std::string>& raw_args) {
-  // `-j N` is how everyone spells a worker count; the parser knows long options only.
-  std::vector<std::string> args;
-  for (const std::string& arg : raw_args) {
-    const bool j = arg.size() >= 2 && arg.compare(0, 2, "-j") == 0;
-    args.push_back(j ? "--jobs" : arg);
-    if (j && arg.size() > 2) args.push_back(arg.substr(2));
-  }
+  const std::vector<std::string> args = withJobsSpelledOut(raw_args);
   RecordArgs a;
   if (auto exit_code = recordParser(a).parseOrExit(args, "servotree record")) return *exit_code;
   try {
     a.noise = sim::parseDepthNoise(a.depth_noise);
   } catch (const std::invalid_argument& e) {
-    return invalid(std::string("--depth-noise: ") + e.what());
+    return invalidRecordInput(std::string("--depth-noise: ") + e.what());
   }
   // Whether an option was given at all: `--seeds ''` is a pool with a bad seed list.
   auto given = [&args](const std::string& name) {
@@ -174,11 +107,11 @@ int runRecord(const std::vector<std::string>& raw_args) {
                               : a.overwrite     ? "--overwrite" : a.keep_failed    ? "--keep-failed"
                                                                                    : nullptr;
     if (single_only)
-      return invalid(std::string(single_only) + " is for one demo; a pool takes --seeds and --objects and never "
+      return invalidRecordInput(std::string(single_only) + " is for one demo; a pool takes --seeds and --objects and never "
                      "overwrites or keeps failed episodes");
-    return runPool(a, given("--seeds"));
+    return recordPoolFromArgs(a, given("--seeds"));
   }
-  if (!a.jobs.empty() || a.dry_run) return invalid(std::string(a.dry_run ? "--dry-run" : "-j") + " needs --seeds (a pool)");
+  if (!a.jobs.empty() || a.dry_run) return invalidRecordInput(std::string(a.dry_run ? "--dry-run" : "-j") + " needs --seeds (a pool)");
   return runOne(a);
 }
 

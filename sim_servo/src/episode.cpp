@@ -86,7 +86,7 @@ SimulatedEpisode::SimulatedEpisode(const sim::SceneSpec& scene, const fs::path& 
     if (on_event) on_event(e, world_->time());
   };
   for (int b = 0; b < world_->blockCount(); ++b) watch_.push_back({world_->blockPose(b).translation()});
-  if (!options.video.empty()) video_ = std::make_unique<EpisodeVideo>(options.video, scene_.physics.control_rate_hz);
+  if (!options.video.empty()) video_ = std::make_unique<EpisodeRecorder>(options.video, scene_.physics.control_rate_hz);
   setup_s_ = secondsSince(started_);
 }
 

@@ -1,5 +1,7 @@
 #include "servotree/sim_servo/recording_to_demo.hpp"
 
+#include <stdexcept>
+
 #include "servotree/servo/keyframes.hpp"
 
 namespace servotree::sim_servo {
@@ -32,6 +34,20 @@ servo::Demonstration toDemonstration(const sim::Recording& rec, const std::strin
   for (std::size_t i = 0; i + 1 < rec.frames.size(); ++i)
     if (rec.frames[i].phase != rec.frames[i + 1].phase) demo.frames[i].keyframe = true;
   return demo;
+}
+
+const servo::Demonstration& ExpertDemos::demo(const std::string& block, std::uint64_t seed) {
+  const std::string name = block + "_" + std::to_string(seed);
+  if (auto it = demos_.find(name); it != demos_.end()) return it->second;
+  const sim::Recording rec = sim::recordExpertEpisode(scene_, seed, block);
+  if (!rec.result.success) throw std::runtime_error("the expert failed to record " + name + ": " + rec.result.failure);
+  return demos_.emplace(name, toDemonstration(rec, name)).first->second;
+}
+
+servo::DemoSet ExpertDemos::pool(const std::vector<std::string>& blocks, std::uint64_t seed) {
+  std::vector<servo::Demonstration> demos;
+  for (const std::string& b : blocks) demos.push_back(demo(b, seed));
+  return servo::DemoSet::fromDemonstrations(std::move(demos));
 }
 
 }  // namespace servotree::sim_servo

@@ -3,7 +3,6 @@
 // Ground truth (block poses and status) is used here to set scenes up and to judge, never by a node.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,22 +25,19 @@ inline const sim::SceneSpec& shapeSorting() {
   return scene;
 }
 
-/// The expert's demonstration of `block` in scene seed `seed`, named "<block>_<seed>"; recorded
-/// once per test program (a recording renders every frame and takes seconds).
+/// The expert's demonstrations of the shape-sorting scene, recorded once per test program.
+inline sim_servo::ExpertDemos& expertDemos() {
+  static sim_servo::ExpertDemos demos(shapeSorting());
+  return demos;
+}
+
+/// The expert's demonstration of `block` in scene seed `seed`, named "<block>_<seed>".
 inline const servo::Demonstration& recordedDemo(const std::string& block, std::uint64_t seed = 0) {
-  static std::map<std::string, servo::Demonstration> demos;
-  const std::string name = block + "_" + std::to_string(seed);
-  auto it = demos.find(name);
-  if (it != demos.end()) return it->second;
-  const sim::Recording rec = sim::recordExpertEpisode(shapeSorting(), seed, block);
-  if (!rec.result.success) throw std::runtime_error("the expert failed to record " + name + ": " + rec.result.failure);
-  return demos.emplace(name, sim_servo::toDemonstration(rec, name)).first->second;
+  return expertDemos().demo(block, seed);
 }
 
 inline servo::DemoSet recordedPool(const std::vector<std::string>& blocks, std::uint64_t seed = 0) {
-  std::vector<servo::Demonstration> demos;
-  for (const std::string& b : blocks) demos.push_back(recordedDemo(b, seed));
-  return servo::DemoSet::fromDemonstrations(std::move(demos));
+  return expertDemos().pool(blocks, seed);
 }
 
 /// A demo with blank 256x256 images and the given parts, one frame each: enough for the nodes'

@@ -4,7 +4,6 @@
 // by bench/nodes/bench_recover.cpp.
 #include <gtest/gtest.h>
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,19 +29,14 @@ const sim::SceneSpec& shapeSorting() {
 
 // The expert's grasp-and-insert demo of `block` in scene seed 0, named "<block>_0"; recorded once
 // per program (a recording renders every frame).
-const servo::Demonstration& recordedDemo(const std::string& block) {
-  static std::map<std::string, servo::Demonstration> demos;
-  if (auto it = demos.find(block); it != demos.end()) return it->second;
-  const sim::Recording rec = sim::recordExpertEpisode(shapeSorting(), 0, block);
-  if (!rec.result.success) throw std::runtime_error("the expert failed to record " + block + ": " + rec.result.failure);
-  return demos.emplace(block, sim_servo::toDemonstration(rec, block + "_0")).first->second;
+sim_servo::ExpertDemos& expertDemos() {
+  static sim_servo::ExpertDemos demos(shapeSorting());
+  return demos;
 }
 
-servo::DemoSet poolOf(const std::vector<std::string>& blocks) {
-  std::vector<servo::Demonstration> demos;
-  for (const std::string& b : blocks) demos.push_back(recordedDemo(b));
-  return servo::DemoSet::fromDemonstrations(std::move(demos));
-}
+const servo::Demonstration& recordedDemo(const std::string& block) { return expertDemos().demo(block); }
+
+servo::DemoSet poolOf(const std::vector<std::string>& blocks) { return expertDemos().pool(blocks); }
 
 std::string recoverTree(const std::string& attributes = "") {
   return "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Recover " + attributes +

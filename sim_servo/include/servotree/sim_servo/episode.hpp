@@ -27,7 +27,7 @@ class SimRobot;
 namespace servotree::sim_servo {
 
 class EpisodeSteps;
-class EpisodeVideo;
+class EpisodeRecorder;
 
 /// What the episode is asked for.
 struct EpisodeOptions {
@@ -112,7 +112,7 @@ class SimulatedEpisode {
   nodes::TaskContextPtr context_;
   std::vector<BlockWatch> watch_;
   std::unique_ptr<EpisodeSteps> steps_;
-  std::unique_ptr<EpisodeVideo> video_;
+  std::unique_ptr<EpisodeRecorder> video_;
 };
 
 }  // namespace servotree::sim_servo
