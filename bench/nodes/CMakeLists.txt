@@ -6,6 +6,8 @@
 # Run: build/bin/bench_recover --benchmark_counters_tabular=true
 if(TARGET servotree_sim)
   servotree_add_bench(bench_recover SOURCES bench_recover.cpp LIBS servotree_nodes servotree_sim_servo)
+  # The task-node tests' rig and recorded demos (tests/nodes/nodes_test_util.hpp).
+  target_include_directories(bench_recover PRIVATE ${PROJECT_SOURCE_DIR}/tests/nodes ${PROJECT_SOURCE_DIR}/tests/sim)
 endif()
 
 if(NOT TARGET servotree_sim OR NOT TARGET servotree)

@@ -30,7 +30,7 @@
 #include "servotree/sim/recorder.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
-#include "servotree/sim_servo/recording_to_demo.hpp"
+#include "nodes_test_util.hpp"
 
 namespace servotree::bench {
 namespace {
@@ -39,22 +39,10 @@ using nodes::Recover;
 
 const std::vector<std::string> kBlocks = {"square", "circle", "triangle"};
 
-const sim::SceneSpec& shapeSorting() {
-  static const sim::SceneSpec scene =
-      sim::loadScene(std::string(SERVOTREE_SOURCE_DIR) + "/sim/scenes/shape_sorting.json");
-  return scene;
-}
-
-// The expert's grasp-and-insert demo of `block` in scene seed 0, named "<block>_0"; recorded once
-// per program (a recording renders every frame), before any benchmark's timed part.
-sim_servo::ExpertDemos& expertDemos() {
-  static sim_servo::ExpertDemos demos(shapeSorting());
-  return demos;
-}
-
-const servo::Demonstration& recordedDemo(const std::string& block) { return expertDemos().demo(block); }
-
-servo::DemoSet poolOf(const std::vector<std::string>& blocks) { return expertDemos().pool(blocks); }
+// The expert's demos of the shape-sorting scene, recorded once per program (nodes_test_util.hpp).
+using nodes::test::recordedDemo;
+using nodes::test::shapeSorting;
+servo::DemoSet poolOf(const std::vector<std::string>& blocks) { return nodes::test::recordedPool(blocks); }
 
 // Records the demos of `blocks` (if not yet), so that the timed part does not; false, with the
 // benchmark skipped, when the expert or the renderer fails.

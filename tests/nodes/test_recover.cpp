@@ -10,7 +10,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "servotree/sim_servo/recording_to_demo.hpp"
 #include "servotree/bt/factory.hpp"
 #include "servotree/nodes/recover.hpp"
 #include "servotree/robot/pose.hpp"
@@ -18,25 +17,15 @@
 #include "servotree/sim/recorder.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
+#include "nodes_test_util.hpp"
 
 namespace servotree::nodes {
 namespace {
 
-const sim::SceneSpec& shapeSorting() {
-  static const sim::SceneSpec scene = sim::loadScene(std::string(SERVOTREE_SOURCE_DIR) + "/sim/scenes/shape_sorting.json");
-  return scene;
-}
-
-// The expert's grasp-and-insert demo of `block` in scene seed 0, named "<block>_0"; recorded once
-// per program (a recording renders every frame).
-sim_servo::ExpertDemos& expertDemos() {
-  static sim_servo::ExpertDemos demos(shapeSorting());
-  return demos;
-}
-
-const servo::Demonstration& recordedDemo(const std::string& block) { return expertDemos().demo(block); }
-
-servo::DemoSet poolOf(const std::vector<std::string>& blocks) { return expertDemos().pool(blocks); }
+// The expert's demos of the shape-sorting scene, recorded once per program (nodes_test_util.hpp).
+using nodes::test::recordedDemo;
+using nodes::test::shapeSorting;
+servo::DemoSet poolOf(const std::vector<std::string>& blocks) { return nodes::test::recordedPool(blocks); }
 
 std::string recoverTree(const std::string& attributes = "") {
   return "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Recover " + attributes +
