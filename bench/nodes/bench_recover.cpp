@@ -30,7 +30,7 @@
 #include "servotree/sim/recorder.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
-#include "nodes_test_util.hpp"
+#include "recover_rig.hpp"
 
 namespace servotree::bench {
 namespace {
@@ -61,55 +61,7 @@ std::string recoverTree(const std::string& attributes = "") {
          "/></BehaviorTree></root>";
 }
 
-// One scene with the simulated Panda and a task context holding `pool`, Recover registered.
-struct Rig {
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::SimRobot> robot;
-  nodes::TaskContextPtr context = std::make_shared<nodes::TaskContext>();
-  bt::BehaviorTreeFactory factory;
-
-  Rig(std::uint64_t scene_seed, servo::DemoSet pool) {
-    world = std::make_unique<sim::World>(shapeSorting(), scene_seed);
-    robot = std::make_unique<sim::SimRobot>(*world);
-    context->robot = robot.get();
-    context->pool = std::move(pool);
-    context->flow = servo::makeOpticalFlow("dis");
-    context->seed = scene_seed;
-    nodes::registerRecover(factory, context);
-  }
-
-  int block(const std::string& name) const { return shapeSorting().blockIndex(name); }
-  void placeBlock(const std::string& name, double x_m, double y_m, double yaw_rad = 0.0) {
-    Eigen::Isometry3d T = world->blockPose(block(name));
-    T.translation().head<2>() = Eigen::Vector2d(x_m, y_m);
-    T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    world->placeBlock(block(name), T);
-    world->stepFor(0.2);
-  }
-  /// Pixels of the block in the wrist camera's view now (ground truth).
-  int pixelsOf(const std::string& name) {
-    const sim::RenderedImages images = robot->renderWrist();
-    return cv::countNonZero(images.mask == sim::kFirstBlockId + block(name));
-  }
-  bool moveTcp(const Eigen::Isometry3d& T) {
-    if (!robot->commandTcp(robot::TcpTarget::fullPose(T))) return false;
-    for (int i = 0; i < 300; ++i) {
-      const robot::MotionReport r = robot->advance();
-      if (r.state == robot::MotionState::kReached) return true;
-      if (r.state == robot::MotionState::kFault || r.state == robot::MotionState::kBlocked) return false;
-    }
-    return false;
-  }
-  bool moveTcp(const Eigen::Vector3d& p_m) { return moveTcp(robot::gripperDownPose(p_m, 0.0)); }
-  /// The score of `demo` against the view now (the context's default distance, reprojection).
-  double scoreNow(const std::string& demo) {
-    servo::SelectionParams params;
-    params.filter.part = "grasp";
-    params.filter.names = {demo};
-    params.keep_diagnostics = false;
-    return servo::rankDemonstrations(robot->observe(), context->pool, *context->flow, params).candidates.front().score;
-  }
-};
+using Rig = nodes::test::RecoverRig;
 
 // Scores of one kind: their count, range, median and how many are within Recover's max_score.
 struct Summary {

@@ -17,7 +17,7 @@
 #include "servotree/sim/recorder.hpp"
 #include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/world.hpp"
-#include "nodes_test_util.hpp"
+#include "recover_rig.hpp"
 
 namespace servotree::nodes {
 namespace {
@@ -32,72 +32,7 @@ std::string recoverTree(const std::string& attributes = "") {
          "/></BehaviorTree></root>";
 }
 
-struct Rig {
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::SimRobot> robot;
-  TaskContextPtr context = std::make_shared<TaskContext>();
-  bt::BehaviorTreeFactory factory;
-  std::vector<StepEvent> events;
-
-  explicit Rig(std::uint64_t scene_seed, servo::DemoSet pool = poolOf({"square"}),
-               const sim::SimRobotOptions& options = {}) {
-    world = std::make_unique<sim::World>(shapeSorting(), scene_seed);
-    robot = std::make_unique<sim::SimRobot>(*world, options);
-    context->robot = robot.get();
-    context->pool = std::move(pool);
-    context->flow = servo::makeOpticalFlow("dis");
-    context->seed = scene_seed;
-    context->report = [this](const StepEvent& e) { events.push_back(e); };
-    registerRecover(factory, context);
-  }
-  ~Rig() { context->report = nullptr; }
-
-  int block(const std::string& name) const { return shapeSorting().blockIndex(name); }
-  void placeBlock(const std::string& name, double x_m, double y_m, double yaw_rad = 0.0) {
-    Eigen::Isometry3d T = world->blockPose(block(name));
-    T.translation().head<2>() = Eigen::Vector2d(x_m, y_m);
-    T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    world->placeBlock(block(name), T);
-    world->stepFor(0.2);
-  }
-  /// The wrist camera's mask of the block now (ground truth).
-  cv::Mat maskOf(const std::string& name) {
-    const sim::RenderedImages images = robot->renderWrist();
-    return images.mask == sim::kFirstBlockId + block(name);
-  }
-  int pixelsOf(const std::string& name) { return cv::countNonZero(maskOf(name)); }
-  bool moveTcp(const Eigen::Isometry3d& T) {
-    if (!robot->commandTcp(robot::TcpTarget::fullPose(T))) return false;
-    for (int i = 0; i < 300; ++i) {
-      const robot::MotionReport r = robot->advance();
-      if (r.state == robot::MotionState::kReached) return true;
-      if (r.state == robot::MotionState::kFault || r.state == robot::MotionState::kBlocked) return false;
-    }
-    return false;
-  }
-  bool moveTcp(const Eigen::Vector3d& p_m) { return moveTcp(robot::gripperDownPose(p_m, 0.0)); }
-  /// Ticks the tree to the end, one control period per tick.
-  bt::NodeStatus run(bt::Tree& tree) {
-    bt::NodeStatus status = bt::NodeStatus::RUNNING;
-    for (int i = 0; i < 3000 && status == bt::NodeStatus::RUNNING; ++i) status = tree.tickOnce();
-    return status;
-  }
-  std::string messages() const {
-    std::string out;
-    for (const StepEvent& e : events) out += "  " + e.kind + ": " + e.message + "\n";
-    return out;
-  }
-  /// The score of `demo` against the view now (the context's default distance, reprojection).
-  double scoreNow(const std::string& demo) {
-    servo::SelectionParams params;
-    params.filter.part = "grasp";
-    params.filter.names = {demo};
-    params.keep_diagnostics = false;
-    return servo::rankDemonstrations(robot->observe(), context->pool, *context->flow, params)
-        .candidates.front()
-        .score;
-  }
-};
+using Rig = test::RecoverRig;
 
 Eigen::Vector2d centroidPx(const cv::Mat& mask) {
   const cv::Moments m = cv::moments(mask, true);
