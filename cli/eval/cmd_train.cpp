@@ -2,7 +2,6 @@
 // training sets `servotree eval --features` writes (docs/eval.md, "Training the learned
 // distance"): the first N samples train the network (servo/mlp_training.hpp's recipe), the rest
 // test it, and the weight file is written for SelectDemo distance="learned".
-#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -17,14 +16,6 @@ namespace servotree::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-double accuracy(const servo::Mlp& mlp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
-  if (X.cols() == 0) return 0.0;
-  const Eigen::VectorXd p = mlp.predict(X);
-  long right = 0;
-  for (Eigen::Index i = 0; i < y.size(); ++i) right += (p[i] >= 0.5) == (y[i] >= 0.5);
-  return double(right) / double(y.size());
-}
 
 int runTrain(const std::vector<std::string>& args) {
   std::vector<std::string> data_files;
@@ -51,20 +42,8 @@ int runTrain(const std::vector<std::string>& args) {
   }
   servo::TrainingSet all;
   try {
-    for (const std::string& file : data_files) {
-      const servo::TrainingSet part = servo::loadTrainingCsv(file);
-      const std::vector<std::string> expected(std::begin(servo::kLearnedInputNames), std::end(servo::kLearnedInputNames));
-      if (part.feature_names != expected) {
-        std::cerr << "servotree train: " << file << ": the columns must be point_quality_m, colour_quality, reprojection, success\n";
-        return kInvalidInput;
-      }
-      const Eigen::Index n0 = all.features.cols(), n1 = part.features.cols();
-      all.feature_names = part.feature_names;
-      all.features.conservativeResize(3, n0 + n1);
-      all.success.conservativeResize(n0 + n1);
-      all.features.rightCols(n1) = part.features;
-      all.success.tail(n1) = part.success;
-    }
+    all = servo::joinTrainingSets({data_files.begin(), data_files.end()},
+                                  {std::begin(servo::kLearnedInputNames), std::end(servo::kLearnedInputNames)});
   } catch (const std::exception& e) {
     std::cerr << "servotree train: " << e.what() << "\n";
     return kInvalidInput;
@@ -74,10 +53,8 @@ int runTrain(const std::vector<std::string>& args) {
     std::cerr << "servotree train: " << n << " sample(s); need at least 2\n";
     return kInvalidInput;
   }
-  const Eigen::Index train = std::min<Eigen::Index>(train_n, n - 1);
-  servo::TrainingSet training{all.feature_names, all.features.leftCols(train), all.success.head(train)};
-  const Eigen::MatrixXd test_X = all.features.rightCols(n - train);
-  const Eigen::VectorXd test_y = all.success.tail(n - train);
+  const auto [training, test] = servo::splitTrainingSet(all, std::min<Eigen::Index>(train_n, n - 1));
+  const Eigen::Index train = training.features.cols();
   servo::TrainParams params;
   params.seed = std::uint64_t(seed);
   params.iterations = int(iterations);
@@ -93,7 +70,7 @@ int runTrain(const std::vector<std::string>& args) {
   std::cout << std::fixed << std::setprecision(3) << "samples: " << n << " (" << train << " training, " << n - train
             << " test; " << training.success.sum() << " training successes)\n"
             << "training loss " << report.initial_loss << " -> " << report.final_loss << ", training accuracy "
-            << report.accuracy << ", test accuracy " << accuracy(*mlp, test_X, test_y) << "\n"
+            << report.accuracy << ", test accuracy " << servo::classificationAccuracy(*mlp, test) << "\n"
             << "written: " << out << "\n";
   return kSuccess;
 }

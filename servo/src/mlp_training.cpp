@@ -1,5 +1,6 @@
 #include "servotree/servo/mlp_training.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -144,6 +145,42 @@ Mlp trainMlp(const TrainingSet& data, const TrainParams& p, TrainReport* report)
     report->accuracy = ((prob.array() >= 0.5).cast<double>() == data.success.array()).cast<double>().mean();
   }
   return mlp;
+}
+
+TrainingSet joinTrainingSets(const std::vector<std::filesystem::path>& files,
+                             const std::vector<std::string>& feature_names) {
+  TrainingSet all;
+  all.feature_names = feature_names;
+  all.features.resize(static_cast<Eigen::Index>(feature_names.size()), 0);
+  for (const std::filesystem::path& file : files) {
+    const TrainingSet part = loadTrainingCsv(file);
+    if (part.feature_names != feature_names) {
+      std::string names;
+      for (const std::string& n : feature_names) names += n + ", ";
+      throw std::runtime_error(file.string() + ": the columns must be " + names + "success");
+    }
+    const Eigen::Index n0 = all.features.cols(), n1 = part.features.cols();
+    all.features.conservativeResize(Eigen::NoChange, n0 + n1);
+    all.success.conservativeResize(n0 + n1);
+    all.features.rightCols(n1) = part.features;
+    all.success.tail(n1) = part.success;
+  }
+  return all;
+}
+
+std::pair<TrainingSet, TrainingSet> splitTrainingSet(const TrainingSet& data, Eigen::Index first) {
+  const Eigen::Index n = data.features.cols();
+  first = std::clamp<Eigen::Index>(first, 0, n);
+  return {TrainingSet{data.feature_names, data.features.leftCols(first), data.success.head(first)},
+          TrainingSet{data.feature_names, data.features.rightCols(n - first), data.success.tail(n - first)}};
+}
+
+double classificationAccuracy(const Mlp& mlp, const TrainingSet& data) {
+  if (data.features.cols() == 0) return 0.0;
+  const Eigen::VectorXd p = mlp.predict(data.features);
+  long right = 0;
+  for (Eigen::Index i = 0; i < data.success.size(); ++i) right += (p[i] >= 0.5) == (data.success[i] >= 0.5);
+  return static_cast<double>(right) / static_cast<double>(data.success.size());
 }
 
 }  // namespace servotree::servo

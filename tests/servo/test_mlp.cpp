@@ -75,6 +75,7 @@ TEST(ServoMlp, LearnsASeparableToyProblem) {
   const Eigen::VectorXd prob = mlp.predict(test.features);
   const double accuracy = ((prob.array() >= 0.5).cast<double>() == test.success.array()).cast<double>().mean();
   EXPECT_GT(accuracy, 0.93);
+  EXPECT_DOUBLE_EQ(classificationAccuracy(mlp, test), accuracy);
   EXPECT_EQ(mlp.layerSizes(), (std::vector<int>{3, 64, 64, 32, 1}));
   EXPECT_EQ(mlp.inputNames(), (std::vector<std::string>{"a", "b", "noise"}));
 }
@@ -168,6 +169,31 @@ TEST(ServoMlpTraining, CsvLoadsAndErrorsNameLineAndColumn) {
   EXPECT_EQ(error("a,success\n1\n"), file + " line 2: 1 columns, the header has 2");
   EXPECT_EQ(error("a,success\nx,1\n"), file + " line 2: column 'a': 'x' is not a finite number");
   EXPECT_EQ(error("a,success\n"), file + ": no samples");
+}
+
+TEST(ServoMlpTraining, TrainingSetsJoinInOrderAndSplitIntoTrainingAndTest) {
+  TempDir temp("join");
+  const std::vector<std::string> names = {"point_quality_m", "colour_quality", "reprojection"};
+  std::ofstream(temp.path() / "a.csv") << "point_quality_m,colour_quality,reprojection,success\n0.001,10,20,1\n";
+  std::ofstream(temp.path() / "b.csv") << "point_quality_m,colour_quality,reprojection,success\n0.002,11,21,0\n0.003,12,22,1\n";
+  std::ofstream(temp.path() / "c.csv") << "a,b,c,success\n1,2,3,0\n";
+  const TrainingSet all = joinTrainingSets({temp.path() / "a.csv", temp.path() / "b.csv"}, names);
+  ASSERT_EQ(all.features.cols(), 3);
+  EXPECT_DOUBLE_EQ(all.features(1, 0), 10.0);
+  EXPECT_DOUBLE_EQ(all.features(2, 2), 22.0);
+  EXPECT_EQ(all.success, Eigen::Vector3d(1, 0, 1));
+  const auto [training, test] = splitTrainingSet(all, 2);
+  EXPECT_EQ(training.features.cols(), 2);
+  ASSERT_EQ(test.features.cols(), 1);
+  EXPECT_DOUBLE_EQ(test.features(0, 0), 0.003);
+  EXPECT_EQ(splitTrainingSet(all, 7).first.features.cols(), 3);
+  try {
+    joinTrainingSets({temp.path() / "a.csv", temp.path() / "c.csv"}, names);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (temp.path() / "c.csv").string() +
+                                         ": the columns must be point_quality_m, colour_quality, reprojection, success");
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,18 @@ struct TrainingSet {
 // line, numbers only, success 0 or 1; '#' lines are comments. Throws std::runtime_error naming
 // the file, line and column on anything else.
 TrainingSet loadTrainingCsv(const std::filesystem::path& file);
+
+// The training sets of `files` joined in order; each must have the columns `feature_names`
+// (then "success"). Throws std::runtime_error naming the file whose columns differ, and what
+// loadTrainingCsv() throws.
+TrainingSet joinTrainingSets(const std::vector<std::filesystem::path>& files,
+                             const std::vector<std::string>& feature_names);
+
+// The first `first` samples of `data` and the rest.
+std::pair<TrainingSet, TrainingSet> splitTrainingSet(const TrainingSet& data, Eigen::Index first);
+
+// The fraction of `data` that `mlp` classifies right at P = 0.5; 0 for an empty set.
+double classificationAccuracy(const Mlp& mlp, const TrainingSet& data);
 
 struct TrainParams {
   std::vector<int> hidden = {64, 64, 32};
