@@ -28,28 +28,52 @@ nlohmann::json EvalConfig::toJson() const {
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
+namespace {
+
+// `j[name]` as a T; a missing field or one of another type is named in the error.
+template <class T>
+T field(const nlohmann::json& j, const std::string& name) {
+  if (!j.contains(name)) throw std::invalid_argument("no field '" + name + "'");
+  try {
+    return j.at(name).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("field '" + name + "': " + e.what());
+  }
+}
+
+// An optional field: `fallback` when it is missing.
+template <class T>
+T field(const nlohmann::json& j, const std::string& name, T fallback) {
+  return j.contains(name) ? field<T>(j, name) : fallback;
+}
+
+}  // namespace
+
 EvalConfig EvalConfig::fromJson(const nlohmann::json& j) {
   try {
-    if (j.at("format") != "servotree-eval 1") throw std::invalid_argument("format is not 'servotree-eval 1'");
+    if (!j.is_object()) throw std::invalid_argument("not a JSON object");
+    if (field<std::string>(j, "format") != "servotree-eval 1") throw std::invalid_argument("format is not 'servotree-eval 1'");
     EvalConfig c;
-    c.tree = j.at("tree");
-    c.tree_id = j.at("tree_id");
-    c.tree_hash = j.at("tree_hash");
-    c.scene = j.at("scene");
-    c.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
-    c.demos = j.at("demos");
-    c.sets = j.at("sets").get<std::vector<std::string>>();
-    for (const nlohmann::json& v : j.at("variants")) c.variants.push_back({v.at("name"), v.at("sets")});
-    c.fault = j.at("fault");
-    c.flow = j.at("flow");
-    c.features = j.value("features", false);
+    c.tree = field<std::string>(j, "tree");
+    c.tree_id = field<std::string>(j, "tree_id");
+    c.tree_hash = field<std::string>(j, "tree_hash");
+    c.scene = field<std::string>(j, "scene");
+    c.seeds = field<std::vector<std::uint64_t>>(j, "seeds");
+    c.demos = field<std::string>(j, "demos");
+    c.sets = field<std::vector<std::string>>(j, "sets");
+    for (const nlohmann::json& v : field<nlohmann::json>(j, "variants"))
+      c.variants.push_back({field<std::string>(v, "name"), field<std::vector<std::string>>(v, "sets")});
+    c.fault = field<std::string>(j, "fault");
+    c.flow = field<std::string>(j, "flow");
+    c.features = field<bool>(j, "features", false);
     // Configurations written before these options existed ran nominal scenes with exact depth.
-    c.depth_noise = j.value("depth_noise", "off");
-    c.colour_balance = j.value("colour_balance", "off");
-    c.vary = j.value("vary", std::vector<std::string>{});
-    c.shard = {j.at("shard").at("index"), j.at("shard").at("count")};
+    c.depth_noise = field<std::string>(j, "depth_noise", "off");
+    c.colour_balance = field<std::string>(j, "colour_balance", "off");
+    c.vary = field<std::vector<std::string>>(j, "vary", {});
+    const nlohmann::json shard = field<nlohmann::json>(j, "shard");
+    c.shard = {field<int>(shard, "index"), field<int>(shard, "count")};
     return c;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("not an evaluation configuration: ") + e.what());
   }
 }

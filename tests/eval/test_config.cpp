@@ -80,13 +80,20 @@ TEST(Config, AMissingFieldIsNamed) {
   EXPECT_NE(fromJsonError(j).find("'count'"), std::string::npos) << fromJsonError(j);
 }
 
-TEST(Config, AnotherFormatOrAWrongTypeIsRefused) {
+TEST(Config, AnotherFormatOrAWrongTypeIsRefusedNamingTheField) {
   nlohmann::json j = everyField().toJson();
   j["format"] = "servotree-eval 2";
   EXPECT_NE(fromJsonError(j).find("format is not 'servotree-eval 1'"), std::string::npos) << fromJsonError(j);
   j = everyField().toJson();
   j["seeds"] = "1-3";
   EXPECT_NE(fromJsonError(j).find("not an evaluation configuration"), std::string::npos) << fromJsonError(j);
+  EXPECT_NE(fromJsonError(j).find("field 'seeds'"), std::string::npos) << fromJsonError(j);
+  j = everyField().toJson();
+  j["shard"]["index"] = "first";
+  EXPECT_NE(fromJsonError(j).find("field 'index'"), std::string::npos) << fromJsonError(j);
+  j = everyField().toJson();
+  j["features"] = "yes";
+  EXPECT_NE(fromJsonError(j).find("field 'features'"), std::string::npos) << fromJsonError(j);
   EXPECT_NE(fromJsonError(nlohmann::json::array()).find("not an evaluation configuration"), std::string::npos);
 }
 

@@ -46,9 +46,8 @@ struct EvalConfig {
   std::vector<std::pair<std::uint64_t, int>> shardEpisodes() const;
 
   nlohmann::json toJson() const;
-  /// Throws std::invalid_argument "not an evaluation configuration: ..." when `j` is not one:
-  /// a missing field is named; a field of the wrong type gets nlohmann's message, which does not
-  /// name it.
+  /// Throws std::invalid_argument "not an evaluation configuration: ..." when `j` is not one,
+  /// naming the field that is missing or of the wrong type.
   static EvalConfig fromJson(const nlohmann::json& j);
 };
 
