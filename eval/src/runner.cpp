@@ -119,7 +119,7 @@ int runEpisodes(const EvalConfig& config, const RunOptions& options) {
           return true;
         }
         line.erase();
-        if (code == -1 && end.signal == 0) {  // the worker process could not be started
+        if (!end.ran()) {
           std::cerr << "eval: cannot start a worker process\n";
           status = 1;
           return false;

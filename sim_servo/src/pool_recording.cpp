@@ -35,7 +35,7 @@ JobResult errorResult(const std::string& why) {
 JobResult resultOfWorker(const util::ChildEnd& end) {
   JobResult r;
   if (parseResultLine(end.report, r)) return r;
-  if (end.exit_status < 0 && end.signal == 0) return errorResult(end.report);  // never started
+  if (!end.ran()) return errorResult(end.report);
   return errorResult("the worker process recording it " + end.describe() + " before it was done");
 }
 
@@ -279,7 +279,7 @@ std::string renderingProblem(const sim::SceneSpec& scene) {
       },
       [&problem](std::size_t, const util::ChildEnd& end) {
         // A check that could not be started cannot tell: the workers will find out.
-        if (!end.exitedWith(0) && (end.exit_status >= 0 || end.signal != 0))
+        if (end.ran() && !end.exitedWith(0))
           problem = end.report.empty() ? "the rendering check " + end.describe() : end.report;
         return true;
       });

@@ -86,6 +86,8 @@ TEST(ChildProcesses, ACrashIsReportedAsItsSignalAndTheOthersStillRun) {
       });
   ASSERT_EQ(ends.size(), 4u);
   EXPECT_EQ(ends[1].signal, SIGSEGV);
+  EXPECT_TRUE(ends[1].ran());
+  EXPECT_FALSE(ChildEnd{}.ran()) << "an end with no status and no signal is a process never started";
   EXPECT_NE(ends[1].describe().find("killed by signal 11"), std::string::npos) << ends[1].describe();
   for (std::size_t t : {0u, 2u, 3u}) EXPECT_TRUE(ends[t].exitedWith(0)) << t;
 }

@@ -16,7 +16,7 @@ namespace servotree::util {
 
 std::string ChildEnd::describe() const {
   if (signal != 0) return "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
-  if (exit_status >= 0) return "exited with status " + std::to_string(exit_status);
+  if (ran()) return "exited with status " + std::to_string(exit_status);
   return report.empty() ? "could not be started" : report;
 }
 

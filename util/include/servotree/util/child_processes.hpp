@@ -22,6 +22,8 @@ struct ChildEnd {
   double wallSeconds() const { return std::chrono::duration<double>(ended - started).count(); }
 
   bool exitedWith(int status) const { return signal == 0 && exit_status == status; }
+  /// False when the process could not be started at all (the report says why).
+  bool ran() const { return exit_status >= 0 || signal != 0; }
   /// "exited with status 3", "killed by signal 9 (Killed)".
   std::string describe() const;
 };
