@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "servotree/servo/colour_balance.hpp"
+#include "servotree/servo/fit_verification.hpp"
 #include "servotree/servo/flow_image.hpp"
 
 namespace servotree::servo {
@@ -133,17 +134,57 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
   DemoLiveFlow plain = flowTo(demo, demo_gray, live_gray, flow, params);
   if (!params.locate_when_lost || params.locate_object) return plain;
   // Lost: the check confirms too little, or what it confirms is another surface (the table
-  // where the demo saw the block: consistent flow, wrong colours).
-  const double plain_error = followedColourError(demo, live_rgb, plain.flow, plain.valid);
-  plain.followed_colour_error = plain_error;
-  if (!plain.consistency_dropped && plain_error <= params.lost_colour_error) return plain;
+  // where the demo saw the block: consistent flow, wrong colours or texture).
+  const FollowedVerdict plain_verdict =
+      followedVerdict(demo, live_rgb, plain.flow, plain.valid, plain.consistency_dropped, params);
+  plain.followed_colour_error = plain_verdict.raw_colour_error;
+  plain.followed_lost = plain_verdict.lost;
+  if (!plain_verdict.lost) return plain;
   const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params, true);
   if (!where) return plain;
   DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
-  const double located_error = followedColourError(demo, live_rgb, located.flow, located.valid);
-  located.followed_colour_error = located_error;
-  const bool located_lost = located.consistency_dropped || located_error > params.lost_colour_error;
-  return !located_lost || located_error < plain_error ? located : plain;
+  const FollowedVerdict located_verdict =
+      followedVerdict(demo, live_rgb, located.flow, located.valid, located.consistency_dropped, params);
+  located.followed_colour_error = located_verdict.raw_colour_error;
+  located.followed_lost = located_verdict.lost;
+  return !located_verdict.lost || located_verdict.badness < plain_verdict.badness ? located : plain;
+}
+
+FollowedVerdict followedVerdict(const DemoKeyframe& demo, const cv::Mat& live_rgb, const cv::Mat& flow, const cv::Mat& valid,
+                                bool consistency_dropped, const MatchParams& params) {
+  FollowedVerdict out;
+  out.raw_colour_error = followedColourError(demo, live_rgb, flow, valid);
+  if (!params.lost_test_invariant || demo.view.rgb.empty()) {
+    out.lost = consistency_dropped || out.raw_colour_error > params.lost_colour_error;
+    out.badness = out.raw_colour_error;
+    return out;
+  }
+  // The demo's object pixels (those the check confirms) and the live colours the flow carries them to.
+  const cv::Mat where = valid.empty() ? demo.mask : (demo.mask & valid);
+  std::vector<Eigen::Vector3f> a, b;
+  const cv::Rect box = cv::boundingRect(where);
+  for (int v = box.y; v < box.y + box.height; ++v)
+    for (int u = box.x; u < box.x + box.width; ++u) {
+      if (!where.at<std::uint8_t>(v, u)) continue;
+      const cv::Vec2f d = flow.at<cv::Vec2f>(v, u);
+      const int x = static_cast<int>(std::lround(u + d[0])), y = static_cast<int>(std::lround(v + d[1]));
+      if (x < 0 || y < 0 || x >= live_rgb.cols || y >= live_rgb.rows) continue;
+      const cv::Vec3b p = demo.view.rgb.at<cv::Vec3b>(v, u), q = live_rgb.at<cv::Vec3b>(y, x);
+      a.emplace_back(p[0], p[1], p[2]);
+      b.emplace_back(q[0], q[1], q[2]);
+    }
+  Eigen::Matrix3Xf A(3, static_cast<Eigen::Index>(a.size())), B(3, static_cast<Eigen::Index>(b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    A.col(static_cast<Eigen::Index>(i)) = a[i];
+    B.col(static_cast<Eigen::Index>(i)) = b[i];
+  }
+  const std::optional<ColourMapResult> map = fitColourMap(A, B);
+  const std::optional<double> zncc = textureCorrelation(demo.view.rgb, live_rgb, flow, where);
+  const double mapped = map ? map->mapped_error : HUGE_VAL;
+  out.lost = consistency_dropped || mapped > params.lost_mapped_colour_error || (zncc && *zncc < params.lost_min_zncc);
+  // Texture first (a correlation of 1 is the demo's print), colours after the map second.
+  out.badness = 100.0 * (1.0 - zncc.value_or(0.0)) + mapped;
+  return out;
 }
 
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
@@ -166,6 +207,7 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& observed, Opt
   m.consistency_dropped = f.consistency_dropped;
   m.located = f.located;
   m.followed_colour_error = f.followed_colour_error;
+  m.followed_lost = f.followed_lost;
   m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();

@@ -20,8 +20,9 @@ DistanceKind parseDistanceKind(const std::string& name) {
   if (name == "reprojection") return DistanceKind::Reprojection;
   if (name == "random") return DistanceKind::Random;
   if (name == "learned") return DistanceKind::Learned;
+  if (name == "robust") return DistanceKind::Robust;
   throw std::invalid_argument("unknown selection distance '" + name +
-                              "' (known: point_quality, colour_quality, reprojection, random, learned)");
+                              "' (known: point_quality, colour_quality, reprojection, random, learned, robust)");
 }
 
 const char* toString(DistanceKind kind) {
@@ -31,6 +32,7 @@ const char* toString(DistanceKind kind) {
     case DistanceKind::Reprojection: return "reprojection";
     case DistanceKind::Random: return "random";
     case DistanceKind::Learned: return "learned";
+    case DistanceKind::Robust: return "robust";
   }
   return "unknown";
 }
@@ -136,7 +138,7 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
   }
   const std::vector<std::size_t> kept = filterCandidates(demos, params.filter);
   const bool needs_fit = params.distance == DistanceKind::PointQuality || params.distance == DistanceKind::ColourQuality ||
-                         params.distance == DistanceKind::Learned;
+                         params.distance == DistanceKind::Learned || params.distance == DistanceKind::Robust;
   const bool needs_reprojection = params.distance == DistanceKind::Reprojection || params.distance == DistanceKind::Learned;
 
   const cv::Mat live_gray = params.distance == DistanceKind::Random ? cv::Mat() : flowInputGray(live.rgb);
@@ -173,12 +175,13 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
         match.flow_valid = f.valid;
         match.consistency_dropped = f.consistency_dropped;
         match.followed_colour_error = f.followed_colour_error;
+        match.followed_lost = f.followed_lost;
       }
-      // The match measured the followed colours when it had to decide whether its flow was lost.
-      const double colour_error = match.followed_colour_error
-                                      ? *match.followed_colour_error
-                                      : followedColourError(target, seen.rgb, match.flow, match.flow_valid);
-      all_lost = all_lost && (match.consistency_dropped || colour_error > match_params.lost_colour_error);
+      // The match made the lost test when it had to decide whether to locate the object.
+      const bool lost = match.followed_lost ? *match.followed_lost
+                                            : followedVerdict(target, seen.rgb, match.flow, match.flow_valid,
+                                                              match.consistency_dropped, match_params).lost;
+      all_lost = all_lost && lost;
       if (needs_fit) {
         c.point_quality = pointQualityDistance(match, params.outlier_m);
         c.colour_quality = colourQualityDistance(match, params.outlier_m);
@@ -203,6 +206,11 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
           c.score = 1.0 - params.mlp->predict(Eigen::VectorXd(x));
           break;
         }
+        case DistanceKind::Robust:
+          c.robust = robustDistance(target, seen, match, params.robust);
+          c.score = c.robust->value.value;
+          c.note = c.robust->value.finite() ? c.robust->summary() : c.robust->value.note;
+          break;
         case DistanceKind::Random: break;
       }
       if (params.keep_diagnostics) c.match = std::move(match);

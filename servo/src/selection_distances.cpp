@@ -1,8 +1,11 @@
 #include "servotree/servo/selection_distances.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
+
+#include "servotree/servo/bilinear.hpp"
 
 namespace servotree::servo {
 
@@ -95,6 +98,51 @@ DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& 
   }
   d.value = sum / static_cast<double>(d.support);
   return d;
+}
+
+std::string RobustDistance::summary() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "mapped %.1f, zncc %.2f, shape %.2f/%.2f", colour ? colour->mapped_error : -1.0,
+                zncc.value_or(-9.0), shape ? shape->inside : -1.0, shape ? shape->ring : -1.0);
+  return buf;
+}
+
+RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
+                              const RobustDistanceParams& params) {
+  RobustDistance out;
+  if (!match.fit) {
+    out.value = noFit(match);
+    return out;
+  }
+  // Foreground pixels whose flow lands in the live image, and the colours it lands on.
+  const cv::Mat& flow = match.flow;
+  std::vector<Eigen::Vector3f> a, b;
+  for (int v = 0; v < demo.mask.rows; ++v)
+    for (int u = 0; u < demo.mask.cols; ++u) {
+      if (demo.mask.at<std::uint8_t>(v, u) != 255) continue;
+      const cv::Vec2f f = flow.at<cv::Vec2f>(v, u);
+      const std::optional<Eigen::Vector3f> q = sampleColourBilinear(live.rgb, u + f[0], v + f[1]);
+      if (!q) continue;
+      const cv::Vec3b p = demo.view.rgb.at<cv::Vec3b>(v, u);
+      a.emplace_back(p[0], p[1], p[2]);
+      b.push_back(*q);
+    }
+  Eigen::Matrix3Xf A(3, static_cast<Eigen::Index>(a.size())), B(3, static_cast<Eigen::Index>(b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    A.col(static_cast<Eigen::Index>(i)) = a[i];
+    B.col(static_cast<Eigen::Index>(i)) = b[i];
+  }
+  out.colour = fitColourMap(A, B, params.colour_map);
+  out.zncc = textureCorrelation(demo.view.rgb, live.rgb, flow, demo.mask, params.texture);
+  out.shape = shapeAgreement(demo, live, match.fit.fit->T_dst_src, params.shape);
+  if (!out.colour) {
+    out.value.note = "fewer than 8 foreground pixels land in the live image";
+    return out;
+  }
+  out.value.value = params.w_mapped * out.colour->mapped_error + params.w_texture * (1.0 - std::max(0.0, out.zncc.value_or(0.0))) +
+                    params.w_shape * (1.0 - (out.shape ? out.shape->score() : 0.0));
+  out.value.support = out.colour->support;
+  return out;
 }
 
 }  // namespace servotree::servo

@@ -74,8 +74,18 @@ ServoStep KeyframeServo::step(const Observation& live) {
     out.loss = servoLoss(out.correction, params_.loss);
     std::ostringstream poor;
     const double colour_error = params_.max_mean_colour_error > 0.0 ? *meanInlierColourError(out.match) : 0.0;
+    // The shape test needs a fit good by its geometry: a poor one (few inliers, from a start far
+    // from the keyframe) puts parts of the object where they are not even on the right block.
+    // Poor fits are judged by their appearance alone and then only ever take a cautious step.
+    const bool good_geometry = fit.fit->inlier_ratio >= params_.min_inlier_ratio &&
+                               fit.fit->mean_residual_m <= params_.max_mean_residual_m;
+    FitVerificationParams verify = params_.verify;
+    if (!good_geometry) verify.min_shape_agreement = 0.0;
+    const FitVerification verified = params_.verify_fit ? verifyFit(target_, live, out.match, verify) : FitVerification{};
     if (params_.max_mean_colour_error > 0.0 && colour_error > params_.max_mean_colour_error) {
       poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
+    } else if (!verified.accepted()) {
+      poor << "poor fit, not the demo's object: " << verified.problem;
     } else {
       if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
         poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;

@@ -198,30 +198,31 @@ TEST_F(ServoClosedLoop, MissingObjectNeverConverges) {
   }
 }
 
-TEST_F(ServoClosedLoop, SameShapeInAnotherColourIsAPoorFitNotConvergence) {
-  // A blue block exactly where the demo's yellow one was: geometry fits perfectly, colour not.
-  world_.scene.boxes[0].colour = {40, 90, 230};
+TEST_F(ServoClosedLoop, SameBlockInAnotherColourIsRefusedOnlyByTheFormerColourCheck) {
+  // The demo's block, print and place, painted sky blue (its grey level near the yellow's, so
+  // the flow on grey still follows it): the former raw colour check refuses it, the fit
+  // verification (colours after a per-channel map, print, shape) accepts it.
+  world_.scene.boxes[0].colour = {110, 215, 250};
   world_.T_base_tcp = demo_pose_;
-  // The colour check alone: no looking for the yellow block elsewhere first, and no
-  // forward-backward check (which already drops most of this flow as inconsistent).
   ServoParams params;
   params.match.locate_object = false;
   params.match.locate_when_lost = false;
   params.match.check_consistency = false;
-  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
-  const ServoStep s = servo.step(world_.observe());
+  ServoParams former = params;
+  former.max_mean_colour_error = 80.0;
+  former.verify_fit = false;
+  KeyframeServo raw(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, former);
+  const ServoStep s = raw.step(world_.observe());
   EXPECT_EQ(s.status, ServoStatus::FitFailed);
   EXPECT_NE(s.reason.find("poor fit: inliers' mean colour error"), std::string::npos) << s.reason;
   // Balancing the colours to the demo view's undoes a light change, not a block's other colour.
-  ServoParams balanced = params;
+  ServoParams balanced = former;
   balanced.match.balance_colours = true;
   KeyframeServo balanced_servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, balanced);
   const ServoStep b = balanced_servo.step(world_.observe());
   EXPECT_EQ(b.status, ServoStatus::FitFailed) << b.reason;
-  ServoParams no_colour_check = params;
-  no_colour_check.max_mean_colour_error = 0.0;
-  KeyframeServo geometric(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, no_colour_check);
-  const ServoStep g = geometric.step(world_.observe());  // geometry alone accepts the match
+  KeyframeServo verified(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  const ServoStep g = verified.step(world_.observe());
   EXPECT_TRUE(g.status == ServoStatus::Moving || g.status == ServoStatus::Converged) << g.reason;
   EXPECT_TRUE(g.T_base_tcp_goal);
 }
@@ -234,23 +235,30 @@ Observation underOtherLight(Observation live) {
   return live;
 }
 
-TEST_F(ServoClosedLoop, OtherLightIsRefusedUnlessTheColoursAreBalanced) {
+TEST_F(ServoClosedLoop, OtherLightIsRefusedByTheFormerColourCheckAndServoedToByDefault) {
   const Eigen::Isometry3d start = gripperDown(0.015, -0.01, 0.29, 0.2 + 8 * kDeg);
   world_.T_base_tcp = start;
-  KeyframeServo plain(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  ServoParams former;
+  former.max_mean_colour_error = 80.0;
+  former.verify_fit = false;
+  KeyframeServo plain(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, former);
   const ServoStep refused = plain.step(underOtherLight(world_.observe()));
   EXPECT_EQ(refused.status, ServoStatus::FitFailed) << refused.reason;
 
-  ServoParams params;
-  params.match.balance_colours = true;
-  KeyframeServo balanced(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
-  ServoStep s;
-  for (int i = 0; i < 40 && s.status != ServoStatus::Converged && s.status != ServoStatus::Failed; ++i) {
-    s = balanced.step(underOtherLight(world_.observe()));
-    if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+  // Either the colour balance or, by default, the fit verification takes the new light.
+  for (const bool balance : {true, false}) {
+    world_.T_base_tcp = start;
+    ServoParams params = balance ? former : ServoParams();
+    params.match.balance_colours = balance;
+    KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+    ServoStep s;
+    for (int i = 0; i < 40 && s.status != ServoStatus::Converged && s.status != ServoStatus::Failed; ++i) {
+      s = servo.step(underOtherLight(world_.observe()));
+      if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+    }
+    ASSERT_EQ(s.status, ServoStatus::Converged) << (balance ? "balanced: " : "default: ") << s.reason;
+    EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
   }
-  ASSERT_EQ(s.status, ServoStatus::Converged) << s.reason;
-  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
 }
 
 TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {

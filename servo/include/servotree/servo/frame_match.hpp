@@ -51,6 +51,15 @@ struct MatchParams {
   double locate_min_turn_deg = 5.0;
   double locate_max_rms_error = 60.0;
   double lost_colour_error = 80.0;
+  // The lost test above compares raw colours, so a block in a new colour or under a new light
+  // is always "lost" and its flow replaced by a located one. With lost_test_invariant the
+  // followed colours are compared after a per-channel affine colour map fitted on them
+  // (fit_verification.hpp) and the texture must correlate: lost when the residual exceeds
+  // lost_mapped_colour_error or the band-passed grey ZNCC is under lost_min_zncc. The table
+  // where the block lay is still lost (its texture is not the block's); a recoloured block is not.
+  bool lost_test_invariant = true;
+  double lost_mapped_colour_error = 60.0;
+  double lost_min_zncc = 0.2;
   LocatorParams locator;
   // Balance the live colours to the demo view's (colour_balance.hpp, grey world) before
   // matching, so that every colour comparison and the flow see the demo's light. Off by
@@ -65,6 +74,7 @@ struct FrameMatch {
   bool consistency_dropped = false;  // checked, but it confirmed too little (consistency_min_fraction)
   std::optional<ObjectLocation> located;  // the object location the flow started from, if any
   std::optional<double> followed_colour_error;  // followedColourError of this flow, when the match measured it
+  std::optional<bool> followed_lost;            // the lost test's verdict on this flow, when the match made it
   Correspondences correspondences;      // camera-frame points and colours
   Eigen::Matrix3Xd points_demo_tcp;     // the same points in the demo TCP frame
   Eigen::Matrix3Xd points_live_tcp;     // and in the live TCP frame
@@ -90,7 +100,18 @@ struct DemoLiveFlow {
   bool consistency_dropped = false;
   std::optional<ObjectLocation> located;  // the object location applied first, if one was
   std::optional<double> followed_colour_error;  // followedColourError of this flow, when it was measured
+  std::optional<bool> followed_lost;            // the lost test's verdict, when it was made
 };
+
+// The lost test (MatchParams::lost_test_invariant and its thresholds, or lost_colour_error) on
+// a flow: `lost` and a badness to compare two flows by (lower is better).
+struct FollowedVerdict {
+  bool lost = false;
+  double badness = 0.0;
+  double raw_colour_error = 0.0;
+};
+FollowedVerdict followedVerdict(const DemoKeyframe& demo, const cv::Mat& live_rgb, const cv::Mat& flow, const cv::Mat& valid,
+                                bool consistency_dropped, const MatchParams& params);
 DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, const cv::Mat& live_rgb,
                             const cv::Mat& live_gray, OpticalFlow& flow, const MatchParams& params);
 

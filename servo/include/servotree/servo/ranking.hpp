@@ -20,8 +20,9 @@
 
 namespace servotree::servo {
 
-enum class DistanceKind { PointQuality, ColourQuality, Reprojection, Random, Learned };
-// "point_quality", "colour_quality" (or "color_quality"), "reprojection", "random", "learned".
+enum class DistanceKind { PointQuality, ColourQuality, Reprojection, Random, Learned, Robust };
+// "point_quality", "colour_quality" (or "color_quality"), "reprojection", "random", "learned",
+// "robust" (D_RB, robustDistance: colour-mapped reprojection, texture and shape).
 DistanceKind parseDistanceKind(const std::string& name);  // throws std::invalid_argument
 const char* toString(DistanceKind kind);
 
@@ -66,6 +67,7 @@ struct SelectionParams {
   std::uint64_t random_seed = 0;
   std::uint64_t random_draw = 0;
   const Mlp* mlp = nullptr;           // the learned distance's network (see checkLearnedNetwork)
+  RobustDistanceParams robust;        // the robust distance's weights and tests
   bool keep_diagnostics = true;       // keep flow, match and reprojection image per candidate
 
   // When every candidate's flow is lost (MatchParams::locate_when_lost: no demo shows its object
@@ -89,6 +91,7 @@ struct CandidateScore {
   // Every distance computed for this candidate (those the chosen one needs, all three for
   // the learned one); unset ones are infinite with an empty note.
   DistanceValue point_quality, colour_quality, reprojection;
+  std::optional<RobustDistance> robust;  // the robust distance's parts, when it was computed
   std::optional<FrameMatch> match;   // diagnostics, when kept
   cv::Mat reprojection_image;        // live warped into the demo view, when kept
 };

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "servotree/servo/demo_keyframe.hpp"
+#include "servotree/servo/fit_verification.hpp"
 #include "servotree/servo/frame_match.hpp"
 #include "servotree/servo/observation.hpp"
 
@@ -36,5 +37,35 @@ DistanceValue colourQualityDistance(const FrameMatch& match, double outlier_m = 
 // foreground mask. `warped` receives the reprojection image when not null.
 DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& live, const cv::Mat& flow_demo_to_live,
                                    cv::Mat* warped = nullptr);
+
+// D_RB, the robust distance: what a new light or new object colours leave alone.
+//   D_RB = w_mapped * mapped + w_texture * (1 - max(zncc, 0)) + w_shape * (1 - shape)
+// `mapped`: D_RP after a per-channel affine colour map (fitColourMap) between the demo's
+// foreground and the live image warped into the demo view, so a consistently shifted colour
+// costs nothing; `zncc`: the band-passed texture's correlation over the foreground
+// (textureCorrelation; 0 when there is no texture to compare); `shape`: shapeAgreement of the
+// fit (the object's surface and its surroundings in depth), which tells same-coloured blocks of
+// other shapes and the bare table from the demo's block. Infinite without a fit.
+struct RobustDistanceParams {
+  ColourMapParams colour_map;
+  TextureParams texture;
+  ShapeParams shape;
+  // Weights measured on development scenes (300-311): the colour residual after the map is
+  // small on the bare table (6-10: a uniform surface maps onto anything) and 25-70 on a
+  // recoloured block seen from afar, so it counts for little; the shape agreement of a square
+  // demo on a round block is 0.8-0.85 at the home pose (1.0 on its own block), hence its weight.
+  double w_mapped = 0.5;
+  double w_texture = 50.0;
+  double w_shape = 250.0;
+};
+struct RobustDistance {
+  DistanceValue value;
+  std::optional<ColourMapResult> colour;  // over the foreground, demo against the reprojection
+  std::optional<double> zncc;
+  std::optional<ShapeAgreement> shape;
+  std::string summary() const;  // "mapped 12.3, zncc 0.61, shape 0.93/0.88"
+};
+RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
+                              const RobustDistanceParams& params = {});
 
 }  // namespace servotree::servo

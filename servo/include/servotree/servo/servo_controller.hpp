@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "servotree/servo/demo_keyframe.hpp"
+#include "servotree/servo/fit_verification.hpp"
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/frame_match.hpp"
 #include "servotree/servo/observation.hpp"
@@ -23,12 +24,18 @@ struct ServoParams {
   double max_step_m = 0.02;     // largest TCP translation per step
   double max_step_rad = 0.175;  // largest TCP rotation per step (10 degrees)
   // A fit is poor (a failed step, never "converged") below this inlier ratio, above this mean
-  // residual, or when its inliers' colours differ by more than max_mean_colour_error on average
-  // (RGB L2, 0..441): geometry alone can align the demo's object with whatever surface the flow
-  // found (a table where the block was), colour tells them apart. 0 disables the colour check.
+  // residual, or when it is not of the demo's object: geometry alone can align the demo's
+  // object with whatever surface the flow found (a table where the block was). `verify`
+  // (fit_verification.hpp) tells them apart by what a new light or a new object colour leaves
+  // alone: the colours after an affine colour map fitted on the inliers, the texture's
+  // correlation, and the object's shape and surroundings in depth. max_mean_colour_error (raw
+  // RGB L2, 0..441) is the former test, refusing every recoloured block and most fits under
+  // another light (docs/robustness.md); 0 disables it (the default).
   double min_inlier_ratio = 0.25;
   double max_mean_residual_m = 0.0015;
-  double max_mean_colour_error = 80.0;
+  double max_mean_colour_error = 0.0;
+  bool verify_fit = true;
+  FitVerificationParams verify;
   // A fit poor by its inlier ratio or residual alone, with at least this inlier ratio, still
   // moves the arm by cautious_gain of its correction (status Moving, reason "cautious step",
   // never Converged): held still at rest, the arm would see the same view and compute the same
