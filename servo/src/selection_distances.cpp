@@ -1,5 +1,6 @@
 #include "servotree/servo/selection_distances.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -102,7 +103,8 @@ DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& 
 
 std::string RobustDistance::summary() const {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "mapped %.1f, zncc %.2f, shape %.2f/%.2f", colour ? colour->mapped_error : -1.0,
+  std::snprintf(buf, sizeof buf, "raw %.1f, mapped %.1f, zncc %.2f, shape %.2f/%.2f", colour ? colour->raw_error : -1.0,
+                colour ? colour->mapped_error : -1.0,
                 zncc.value_or(-9.0), shape ? shape->inside : -1.0, shape ? shape->ring : -1.0);
   return buf;
 }
@@ -139,7 +141,8 @@ RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live,
     out.value.note = "fewer than 8 foreground pixels land in the live image";
     return out;
   }
-  out.value.value = params.w_mapped * out.colour->mapped_error + params.w_texture * (1.0 - std::max(0.0, out.zncc.value_or(0.0))) +
+  out.value.value = params.w_raw * std::min(out.colour->raw_error, params.raw_cap) +
+                    params.w_mapped * out.colour->mapped_error + params.w_texture * (1.0 - std::max(0.0, out.zncc.value_or(0.0))) +
                     params.w_shape * (1.0 - (out.shape ? out.shape->score() : 0.0));
   out.value.support = out.colour->support;
   return out;

@@ -117,7 +117,11 @@ struct FitVerificationParams {
   // a pixel or two off its print) it measured 25-45 on development scenes, so 60 only refuses
   // colours that have nothing to do with the demo's.
   double max_mapped_colour_error = 60.0;
-  double min_zncc = 0.2;
+  // The right block measured ZNCC 0.1-0.6 under a new light or colour seen from afar
+  // (development scenes), a block's demo on the table around 0 (but up to 0.4: the flow bends to
+  // make prints alike; comparing through the rigid fit instead refused right blocks, whose
+  // fit from afar is not precise to the print's few pixels).
+  double min_zncc = 0.1;
   // Shape: refused when min(inside, ring) agreement is under this. 0 disables it. The bare
   // table where the block lay scores about 0 (its ring), the right block 0.7-1.0 even a few
   // millimetres off (development scenes: the pre-grasp hover under a new light and colour),

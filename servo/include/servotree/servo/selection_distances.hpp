@@ -39,7 +39,8 @@ DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& 
                                    cv::Mat* warped = nullptr);
 
 // D_RB, the robust distance: what a new light or new object colours leave alone.
-//   D_RB = w_mapped * mapped + w_texture * (1 - max(zncc, 0)) + w_shape * (1 - shape)
+//   D_RB = w_raw * min(D_RP, raw_cap) + w_mapped * mapped + w_texture * (1 - max(zncc, 0))
+//          + w_shape * (1 - shape)
 // `mapped`: D_RP after a per-channel affine colour map (fitColourMap) between the demo's
 // foreground and the live image warped into the demo view, so a consistently shifted colour
 // costs nothing; `zncc`: the band-passed texture's correlation over the foreground
@@ -54,16 +55,21 @@ struct RobustDistanceParams {
   // small on the bare table (6-10: a uniform surface maps onto anything) and 25-70 on a
   // recoloured block seen from afar, so it counts for little; the shape agreement of a square
   // demo on a round block is 0.8-0.85 at the home pose (1.0 on its own block), hence its weight.
+  // Raw colour still tells blocks apart when the light and colours are the demo's (the right
+  // block 10-50, another block 110-190 on the nominal scene), so it counts up to a cap: past it
+  // (every candidate under a recolour, 100-190) it says nothing and cannot mislead.
+  double w_raw = 0.5;
+  double raw_cap = 120.0;
   double w_mapped = 0.5;
   double w_texture = 50.0;
   double w_shape = 250.0;
 };
 struct RobustDistance {
   DistanceValue value;
-  std::optional<ColourMapResult> colour;  // over the foreground, demo against the reprojection
+  std::optional<ColourMapResult> colour;  // over the foreground, demo against the reprojection (raw_error: D_RP)
   std::optional<double> zncc;
   std::optional<ShapeAgreement> shape;
-  std::string summary() const;  // "mapped 12.3, zncc 0.61, shape 0.93/0.88"
+  std::string summary() const;  // "raw 80.2, mapped 12.3, zncc 0.61, shape 0.93/0.88"
 };
 RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
                               const RobustDistanceParams& params = {});
