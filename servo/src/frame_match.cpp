@@ -139,7 +139,13 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
       followedVerdict(demo, live_rgb, plain.flow, plain.valid, plain.consistency_dropped, params);
   plain.followed_colour_error = plain_verdict.raw_colour_error;
   plain.followed_lost = plain_verdict.lost;
-  if (!plain_verdict.lost) return plain;
+  // Raw colours that disagree are worth a look elsewhere even when the invariant test passes:
+  // the flow onto the bare table where the demo's block lay is consistent, its colours map onto
+  // a uniform surface and the bent flow can make the prints correlate a little. The located
+  // flow is then kept only when it is not lost and its print correlates better (lower badness),
+  // so a recoloured block the plain flow follows keeps its flow.
+  const bool raw_lost = plain_verdict.raw_colour_error > params.lost_colour_error;
+  if (!plain_verdict.lost && !raw_lost) return plain;
   const std::optional<ObjectLocation> where = usableLocation(demo, live_rgb, params, true);
   if (!where) return plain;
   DemoLiveFlow located = flowFromLocation(demo, demo_gray, live_gray, flow, params, *where);
@@ -147,6 +153,7 @@ DemoLiveFlow demoToLiveFlow(const DemoKeyframe& demo, const cv::Mat& demo_gray, 
       followedVerdict(demo, live_rgb, located.flow, located.valid, located.consistency_dropped, params);
   located.followed_colour_error = located_verdict.raw_colour_error;
   located.followed_lost = located_verdict.lost;
+  if (!plain_verdict.lost) return !located_verdict.lost && located_verdict.badness < plain_verdict.badness ? located : plain;
   return !located_verdict.lost || located_verdict.badness < plain_verdict.badness ? located : plain;
 }
 
