@@ -8,7 +8,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "servotree/servo/bilinear.hpp"
 #include "servotree/servo/rgbd_geometry.hpp"
 
 namespace servotree::servo {

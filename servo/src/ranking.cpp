@@ -177,11 +177,13 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
         match.followed_colour_error = f.followed_colour_error;
         match.followed_lost = f.followed_lost;
       }
-      // The match made the lost test when it had to decide whether to locate the object.
-      const bool lost = match.followed_lost ? *match.followed_lost
-                                            : followedVerdict(target, seen.rgb, match.flow, match.flow_valid,
-                                                              match.consistency_dropped, match_params).lost;
-      all_lost = all_lost && lost;
+      // Lost, or worth a look elsewhere: as for the servo (demoToLiveFlow), raw colours that
+      // disagree count too, since the flow onto the bare table where a demo's block lay passes
+      // the invariant test. Without it, a demo of a block already in the box won the plain pass
+      // on the nominal development scenes where the located pass picked a block on the table.
+      const FollowedVerdict verdict =
+          followedVerdict(target, seen.rgb, match.flow, match.flow_valid, match.consistency_dropped, match_params);
+      all_lost = all_lost && (verdict.lost || verdict.raw_colour_error > match_params.lost_colour_error);
       if (needs_fit) {
         c.point_quality = pointQualityDistance(match, params.outlier_m);
         c.colour_quality = colourQualityDistance(match, params.outlier_m);

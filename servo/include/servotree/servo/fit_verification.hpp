@@ -8,7 +8,9 @@
 //   normalised cross-correlation (ZNCC) of the band-passed grey images, demo against live
 //   warped by the flow. Band-passing removes the shading of whole faces (a light from
 //   elsewhere brightens another side) and keeps the texture; ZNCC ignores its contrast. Another
-//   textured surface (the table where the block lay, another block's print) does not correlate.
+//   textured surface (the table where the block lay, another block's print) correlates little.
+//   Neither test alone tells a uniform surface from the block: a map takes any colours onto a
+//   nearly uniform table, and the flow bends to make prints alike; the shape is the firm test.
 // - shape from depth: the demo's object and a ring of its surroundings, moved by the fit into the
 //   live camera and compared with the live depth there. The right object agrees inside (its
 //   surface) and outside (the table around it, at the object's foot). The bare table where the
