@@ -33,9 +33,10 @@ int runTree(const std::vector<std::string>& args) {
     factory = makeFactory(o.plugins, episode ? episode->context() : nullptr);
     const std::string id = loadTreeFile(*factory, o.file, o.tree_id);
     // The shipped task trees read their selection distance and the learned distance's weight
-    // file (empty: the shipped one) from here; --set overrides them.
+    // file (empty: the shipped one) from here; --set overrides them. The default distance is
+    // the robust one (servo::robustDistance), which a new light or new colours do not mislead.
     if (episode) {
-      blackboard->setAny("distance", bt::Any(std::string("reprojection")), bt::TypeInfo());
+      blackboard->setAny("distance", bt::Any(std::string("robust")), bt::TypeInfo());
       blackboard->setAny("weights", bt::Any(std::string()), bt::TypeInfo());
     }
     for (const auto& setting : o.settings) {

@@ -2,7 +2,7 @@
 <!--
   Shape sorting, FlowControl-C (conditional servoing): for each step, compare the wrist view
   with the first frame of every demonstration of every block, pick the best one (blackboard
-  entry `distance`: reprojection by default, point_quality, colour_quality, learned, random),
+  entry `distance`: robust by default, reprojection, point_quality, colour_quality, learned, random),
   servo its grasp part, grasp, servo its insert part, release, and go back to the home pose;
   repeat while the wrist depth shows a block-sized object on the table (ObjectsOnTable).
   Run it on the simulated Panda (the default demonstration pool is recorded once):
@@ -47,7 +47,7 @@
 
   <TreeNodesModel>
     <SubTree ID="SortOneBlock">
-      <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <input_port name="distance" default="robust">selection distance of SelectDemo</input_port>
       <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>

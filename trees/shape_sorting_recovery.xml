@@ -49,7 +49,7 @@
 
   <TreeNodesModel>
     <SubTree ID="SortOneBlockReselecting">
-      <input_port name="distance" default="reprojection">selection distance of SelectDemo</input_port>
+      <input_port name="distance" default="robust">selection distance of SelectDemo</input_port>
       <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>

@@ -3,7 +3,7 @@
   Tower (the paper's scene permutations): three blocks stacked in an unknown order are taken off
   one at a time, top first, and each is inserted into its hole. Nothing in the tree knows the
   order: every step compares the wrist view with the first frame of every demonstration of every
-  block and picks the best (blackboard entry `distance`, reprojection by default). The pool holds
+  block and picks the best (blackboard entry `distance`, robust by default). The pool holds
   per-block demos, each showing one block at the level where it lay once the blocks above it were
   gone, so the block on top of the live stack finds a demo of its kind that saw it near where it
   lies (a demo of another level often fits best: the servo makes up the height).

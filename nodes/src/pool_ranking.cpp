@@ -9,7 +9,7 @@ std::filesystem::path shippedWeightFile() { return std::filesystem::path(SERVOTR
 
 bt::PortsList rankingPorts() {
   return {bt::InputPort<std::string>("distance", "reprojection",
-                                     "selection distance: point_quality, colour_quality, reprojection, learned or random"),
+                                     "selection distance: point_quality, colour_quality, reprojection, robust, learned or random"),
           bt::InputPort<std::string>("weights", "",
                                      "MLP weight file of the learned distance (servo Mlp::save format); "
                                      "empty: the shipped weights/selector.mlp; read for distance 'learned' only"),

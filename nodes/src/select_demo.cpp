@@ -9,6 +9,12 @@ namespace servotree::nodes {
 
 bt::PortsList SelectDemo::providedPorts() {
   bt::PortsList ports = rankingPorts();
+  // Selection defaults to the robust distance (servo::robustDistance): reprojection compares raw
+  // RGB and picks wrong demos under a new light, new object colours or same-coloured blocks
+  // (docs/robustness.md). AnyDemoMatches and Recover keep reprojection, whose limits they carry.
+  ports.erase("distance");
+  ports.insert(bt::InputPort<std::string>(
+      "distance", "robust", "selection distance: robust, reprojection, point_quality, colour_quality, learned or random"));
   ports.insert(bt::InputPort<double>("max_score", std::numeric_limits<double>::infinity(),
                                      "FAILURE when the best candidate scores above this (default: no limit)"));
   ports.insert(bt::OutputPort<std::string>("demo", "{demo}", "name of the selected demonstration"));
