@@ -31,7 +31,7 @@ TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
   ASSERT_EQ(selects.size(), 1u);
   const nodes::StepEvent& e = selects[0];
   std::cout << e.message << "\n" << e.json << "\n";
-  EXPECT_EQ(e.message.rfind("selected square_0 (reprojection ", 0), 0u) << e.message;
+  EXPECT_EQ(e.message.rfind("selected square_0 (robust ", 0), 0u) << e.message;  // the default distance
   EXPECT_EQ(e.message.find('\n'), std::string::npos);
   for (const char* name : {"square_0", "circle_0", "triangle_0"})
     EXPECT_NE(e.json.find(std::string("\"name\":\"") + name + "\""), std::string::npos) << e.json;
