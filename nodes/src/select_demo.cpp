@@ -56,6 +56,9 @@ bt::NodeStatus SelectDemo::tick() {
                 "), above max_score " + formatShort(max_score));
   }
   emitStep("select", "selected " + rankingSummary(ranking, ranker_.distance()), json);
+  ctx.selected_object.reset();
+  if (best.robust && best.robust->live_footprint)
+    ctx.selected_object = TaskContext::SelectedObject{best.name, ranker_.part(), *best.robust->live_footprint};
   output("demo", best.name);
   output("object", ctx.pool[best.index].demo.target_object);
   output("score", best.score);

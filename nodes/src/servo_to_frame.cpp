@@ -22,8 +22,12 @@ bt::NodeStatus ServoToFrame::onStart() {
   // The pool entry holds the manifest only; servo targets are read from the demo folder when
   // the tracker reaches them.
   servo::KeyframeSource frames = [ctx, index](std::size_t frame) { return ctx->pool.target(index, frame); };
+  // The object the selection found this demo's object on: the servo keeps to it.
+  servo::SequenceParams params = ctx->sequence;
+  if (ctx->selected_object && ctx->selected_object->demo == demo_ && ctx->selected_object->part == part_)
+    params.servo.target_object = ctx->selected_object->footprint;
   try {
-    tracker_ = std::make_unique<servo::SequenceTracker>(ctx->pool[index].demo, part_, flow(), ctx->sequence, frames);
+    tracker_ = std::make_unique<servo::SequenceTracker>(ctx->pool[index].demo, part_, flow(), params, frames);
   } catch (const std::invalid_argument& e) {
     invalid(e.what());
   }

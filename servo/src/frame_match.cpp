@@ -194,32 +194,56 @@ FollowedVerdict followedVerdict(const DemoKeyframe& demo, const cv::Mat& live_rg
   return out;
 }
 
-FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
-                      const MatchParams& params) {
+namespace {
+
+// The live observation checked against the demo and balanced to it when params say so.
+Observation preparedLive(const DemoKeyframe& demo, const Observation& observed, const MatchParams& params) {
   checkRgbdView(rgbdView(observed), "live observation");
   if (observed.rgb.size() != demo.view.rgb.size())
     throw std::invalid_argument("live observation is " + std::to_string(observed.rgb.cols) + "x" +
                                 std::to_string(observed.rgb.rows) + " but " + demo.label + " is " +
                                 std::to_string(demo.view.rgb.cols) + "x" + std::to_string(demo.view.rgb.rows));
   const bool balance = params.balance_colours && !demo.view.rgb.empty();
-  const Observation live = balance ? balancedTo(observed, demo.view.rgb) : observed;
-  const RgbdView live_view = rgbdView(live);
+  return balance ? balancedTo(observed, demo.view.rgb) : observed;
+}
+
+cv::Mat demoFlowInput(const DemoKeyframe& demo, const MatchParams& params) {
+  return params.flatten_background_px >= 0 ? flattenBackground(demo.gray, demo.mask, params.flatten_background_px) : demo.gray;
+}
+
+// The second half of a match: correspondences along the flow and the RANSAC fit.
+FrameMatch matchAlong(const DemoKeyframe& demo, const Observation& live, DemoLiveFlow f, const MatchParams& params) {
   FrameMatch m;
-  const cv::Mat live_gray = flowInputGray(live.rgb);
-  const cv::Mat demo_gray =
-      params.flatten_background_px >= 0 ? flattenBackground(demo.gray, demo.mask, params.flatten_background_px) : demo.gray;
-  DemoLiveFlow f = demoToLiveFlow(demo, demo_gray, live.rgb, live_gray, flow, params);
   m.flow = std::move(f.flow);
   m.flow_valid = std::move(f.valid);
   m.consistency_dropped = f.consistency_dropped;
   m.located = f.located;
   m.followed_colour_error = f.followed_colour_error;
   m.followed_lost = f.followed_lost;
-  m.correspondences = findCorrespondences(demo.view, demo.mask, live_view, m.flow, m.flow_valid, params.correspondences);
+  m.correspondences = findCorrespondences(demo.view, demo.mask, rgbdView(live), m.flow, m.flow_valid, params.correspondences);
   m.points_demo_tcp = (demo.T_tcp_cam.linear() * m.correspondences.points_demo_cam).colwise() + demo.T_tcp_cam.translation();
   m.points_live_tcp = (live.T_tcp_cam.linear() * m.correspondences.points_live_cam).colwise() + live.T_tcp_cam.translation();
   m.fit = fitRigidRansac(m.points_demo_tcp, m.points_live_tcp, params.ransac);
   return m;
+}
+
+}  // namespace
+
+FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
+                      const MatchParams& params) {
+  const Observation live = preparedLive(demo, observed, params);
+  DemoLiveFlow f = demoToLiveFlow(demo, demoFlowInput(demo, params), live.rgb, flowInputGray(live.rgb), flow, params);
+  return matchAlong(demo, live, std::move(f), params);
+}
+
+FrameMatch matchFrameFrom(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
+                          const ObjectLocation& start, const MatchParams& params) {
+  const Observation live = preparedLive(demo, observed, params);
+  DemoLiveFlow f = flowFromLocation(demo, demoFlowInput(demo, params), flowInputGray(live.rgb), flow, params, start);
+  const FollowedVerdict verdict = followedVerdict(demo, live.rgb, f.flow, f.valid, f.consistency_dropped, params);
+  f.followed_colour_error = verdict.raw_colour_error;
+  f.followed_lost = verdict.lost;
+  return matchAlong(demo, live, std::move(f), params);
 }
 
 std::optional<double> meanInlierColourError(const FrameMatch& match) {

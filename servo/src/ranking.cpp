@@ -92,6 +92,29 @@ double randomScore(std::uint64_t seed, std::uint64_t draw, std::size_t index) {
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
+// The robust distance found the demo's object on something of another shape, or on the bare
+// table (same-coloured blocks, a recoloured block the colour search cannot find): the flow is
+// started again from the live object whose footprint matches the demo's best, and that match
+// stands when it scores better.
+void relocateByShape(const DemoKeyframe& target, const Observation& live, OpticalFlow& flow, const MatchParams& params,
+                     const RobustDistanceParams& robust, const std::vector<LiveObject>& live_objects, RobustDistance& scored,
+                     FrameMatch& match) {
+  if (robust.relocate_below_similarity <= 0.0 || !scored.footprint_similarity ||
+      *scored.footprint_similarity >= robust.relocate_below_similarity)
+    return;
+  const std::optional<Footprint> demo_footprint = demoFootprint(target, robust.footprint);
+  if (!demo_footprint) return;
+  const std::optional<ShapeLocation> where =
+      locateByShape(target, *demo_footprint, live_objects, live, robust.relocate_min_similarity, robust.footprint);
+  if (!where) return;
+  FrameMatch moved = matchFrameFrom(target, live, flow, where->location, params);
+  RobustDistance rescored = robustDistance(target, live, moved, robust, &live_objects);
+  if (!(rescored.value.value < scored.value.value)) return;
+  rescored.relocated = true;
+  scored = std::move(rescored);
+  match = std::move(moved);
+}
+
 }  // namespace
 
 void checkLearnedNetwork(const Mlp& mlp) {
@@ -142,6 +165,10 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
   const bool needs_reprojection = params.distance == DistanceKind::Reprojection || params.distance == DistanceKind::Learned;
 
   const cv::Mat live_gray = params.distance == DistanceKind::Random ? cv::Mat() : flowInputGray(live.rgb);
+  // The robust distance's footprint term compares each demo's object with the objects on the
+  // live table: segmented once for all candidates.
+  const std::vector<LiveObject> live_objects =
+      params.distance == DistanceKind::Robust ? liveObjects(live, params.robust.footprint) : std::vector<LiveObject>();
   // One pass over the candidates with these match parameters; `all_lost` says whether every
   // candidate's flow was lost (followedColourError above lost_colour_error, or the check dropped).
   const auto rankWith = [&](const MatchParams& match_params, bool& all_lost) {
@@ -209,7 +236,8 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
           break;
         }
         case DistanceKind::Robust:
-          c.robust = robustDistance(target, seen, match, params.robust);
+          c.robust = robustDistance(target, seen, match, params.robust, &live_objects);
+          relocateByShape(target, seen, flow, fit_params, params.robust, live_objects, *c.robust, match);
           c.score = c.robust->value.value;
           c.note = c.robust->value.finite() ? c.robust->summary() : c.robust->value.note;
           break;

@@ -102,15 +102,16 @@ DistanceValue reprojectionDistance(const DemoKeyframe& demo, const Observation& 
 }
 
 std::string RobustDistance::summary() const {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "raw %.1f, mapped %.1f, zncc %.2f, shape %.2f/%.2f", colour ? colour->raw_error : -1.0,
-                colour ? colour->mapped_error : -1.0,
-                zncc.value_or(-9.0), shape ? shape->inside : -1.0, shape ? shape->ring : -1.0);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "raw %.1f, mapped %.1f, zncc %.2f, shape %.2f/%.2f, footprint %.2f%s",
+                colour ? colour->raw_error : -1.0, colour ? colour->mapped_error : -1.0, zncc.value_or(-9.0),
+                shape ? shape->inside : -1.0, shape ? shape->ring : -1.0, footprint_similarity.value_or(-1.0),
+                relocated ? " (found by shape)" : "");
   return buf;
 }
 
 RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
-                              const RobustDistanceParams& params) {
+                              const RobustDistanceParams& params, const std::vector<LiveObject>* live_objects) {
   RobustDistance out;
   if (!match.fit) {
     out.value = noFit(match);
@@ -144,6 +145,15 @@ RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live,
   out.value.value = params.w_raw * std::min(out.colour->raw_error, params.raw_cap) +
                     params.w_mapped * out.colour->mapped_error + params.w_texture * (1.0 - std::max(0.0, out.zncc.value_or(0.0))) +
                     params.w_shape * (1.0 - (out.shape ? out.shape->score() : 0.0));
+  if (live_objects) {
+    if (const std::optional<Footprint> demo_footprint = demoFootprint(demo, params.footprint)) {
+      const Eigen::Vector3d there = fittedObjectCentre(demo, live, *demo_footprint, match.fit.fit->T_dst_src);
+      const LiveObject* object = liveObjectNear(*live_objects, there, params.footprint_near_m);
+      out.footprint_similarity = object ? compareFootprints(*demo_footprint, object->footprint, params.footprint).similarity() : 0.0;
+      if (object) out.live_footprint = object->footprint;
+      out.value.value += params.w_footprint * (1.0 - *out.footprint_similarity);
+    }
+  }
   out.value.support = out.colour->support;
   return out;
 }

@@ -43,6 +43,25 @@ double KeyframeServo::thresholdAt(int step) const {
   return std::max(threshold_, std::min(params_.max_threshold, relaxed));
 }
 
+void KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+  if (!keyframe_footprint_) keyframe_footprint_ = demoFootprint(target_, params_.footprint);
+  const std::optional<Footprint>& demo_footprint = *keyframe_footprint_;
+  if (!demo_footprint) return;
+  const Footprint& wanted = *params_.target_object;
+  const auto onTarget = [&](const FrameMatch& m) {
+    if (!m.fit) return false;
+    const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo_footprint, m.fit.fit->T_dst_src);
+    return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
+  };
+  if (onTarget(match)) return;
+  const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
+  const std::optional<ShapeLocation> where =
+      locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint);
+  if (!where) return;
+  FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
+  if (onTarget(started)) match = std::move(started);
+}
+
 ServoStep KeyframeServo::step(const Observation& live) {
   ServoStep out;
   if (finished_) {
@@ -55,6 +74,7 @@ ServoStep KeyframeServo::step(const Observation& live) {
   out.step = ++steps_;
   out.threshold = thresholdAt(steps_);
   out.match = matchFrame(target_, live, *flow_, params_.match);
+  if (params_.target_object) keepToTarget(live, out.match);
 
   const auto finish = [&](ServoStatus status, const std::string& reason) {
     finished_ = status;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "servotree/nodes/held_width.hpp"
@@ -41,6 +42,14 @@ struct TaskContext {
   std::uint64_t seed = 0;
   /// Selections made so far this episode (the random distance's draw index).
   std::uint64_t selections = 0;
+  /// The live object the last selection found its demo's object on (the robust distance's
+  /// footprint, base frame), for the servo of that demo's part to keep to; none after a
+  /// selection that found none.
+  struct SelectedObject {
+    std::string demo, part;
+    servo::Footprint footprint;
+  };
+  std::optional<SelectedObject> selected_object;
   /// The widths at which the closed fingers hold something.
   HeldWidth held;
   /// Control ticks a node may spend on one job before it fails with a timeout.

@@ -126,4 +126,10 @@ double followedColourError(const DemoKeyframe& demo, const cv::Mat& live_rgb, co
 FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
                       const MatchParams& params = {});
 
+// matchFrame with the flow started from `start` (the demo's object placed there first, as a
+// located flow is), whatever the plain flow would have found: for a location found by other
+// means than matchFrame's own colour search (the object's shape, locateByShape).
+FrameMatch matchFrameFrom(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow, const ObjectLocation& start,
+                          const MatchParams& params = {});
+
 }  // namespace servotree::servo

@@ -12,6 +12,7 @@
 
 #include "servotree/servo/demo_keyframe.hpp"
 #include "servotree/servo/fit_verification.hpp"
+#include "servotree/servo/footprint.hpp"
 #include "servotree/servo/frame_match.hpp"
 #include "servotree/servo/observation.hpp"
 
@@ -63,15 +64,33 @@ struct RobustDistanceParams {
   double w_mapped = 0.5;
   double w_texture = 50.0;
   double w_shape = 250.0;
+  // The footprint term: w_footprint * (1 - similarity) of the demo's object footprint against
+  // the live object the fit puts it on (footprint.hpp; similarity 0 when no object stands within
+  // footprint_near_m of where the fit puts the demo's object: the bare table). On development
+  // scenes with every block in one colour a block's demo scored 0.88-0.95 on its own block,
+  // 0.25-0.57 on the square or the disc of nearly its size and under 0.05 on the others.
+  FootprintParams footprint;
+  double w_footprint = 500.0;
+  double footprint_near_m = 0.03;
+  // Selection looks for the demo's object by shape (locateByShape, similarity at least
+  // relocate_min_similarity) when the fit put it on a footprint less similar than
+  // relocate_below_similarity, and keeps that match when it scores better. 0 disables it.
+  double relocate_below_similarity = 0.75;
+  double relocate_min_similarity = 0.7;
 };
 struct RobustDistance {
   DistanceValue value;
   std::optional<ColourMapResult> colour;  // over the foreground, demo against the reprojection (raw_error: D_RP)
   std::optional<double> zncc;
   std::optional<ShapeAgreement> shape;
-  std::string summary() const;  // "raw 80.2, mapped 12.3, zncc 0.61, shape 0.93/0.88"
+  std::optional<double> footprint_similarity;  // when the live objects were given and the demo has a footprint
+  std::optional<Footprint> live_footprint;  // the live object compared with, when there was one
+  bool relocated = false;  // the flow started from where the demo's object's shape was found (selection)
+  std::string summary() const;  // "raw 80.2, mapped 12.3, zncc 0.61, shape 0.93/0.88, footprint 0.91"
 };
+// `live_objects` (liveObjects of the live view, computed once per selection): the objects the
+// footprint term compares with; null leaves the term out.
 RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
-                              const RobustDistanceParams& params = {});
+                              const RobustDistanceParams& params = {}, const std::vector<LiveObject>* live_objects = nullptr);
 
 }  // namespace servotree::servo

@@ -10,6 +10,7 @@
 
 #include "servotree/servo/demo_keyframe.hpp"
 #include "servotree/servo/fit_verification.hpp"
+#include "servotree/servo/footprint.hpp"
 #include "servotree/servo/flow.hpp"
 #include "servotree/servo/frame_match.hpp"
 #include "servotree/servo/observation.hpp"
@@ -47,6 +48,15 @@ struct ServoParams {
   double relax_factor_per_step = 1.05; // then the threshold grows by this per step
   double max_threshold = 1.0;          // up to this
   int max_consecutive_fit_failures = 5;
+  // The live object to servo to, when the selection found it (its footprint in the base frame,
+  // RobustDistance::live_footprint). Blocks of one colour look alike to the flow: a fit that puts
+  // the demo's object farther than target_max_offset_m from this object (or no fit) is made
+  // again with the flow started on it (locateByShape, similarity at least target_min_similarity), and that
+  // match is used when it puts the object there.
+  std::optional<Footprint> target_object;
+  double target_max_offset_m = 0.03;
+  double target_min_similarity = 0.5;
+  FootprintParams footprint;
 
   // The forward-backward check drops flow that the backward pass does not confirm: along the
   // object's outline it is pulled towards the table's or the fingers' motion, which biased the
@@ -101,8 +111,12 @@ class KeyframeServo {
   double threshold_;
   OpticalFlow* flow_;
   ServoParams params_;
+  // The match started on params_.target_object when the plain one strayed from it.
+  void keepToTarget(const Observation& live, FrameMatch& match);
+
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
+  std::optional<std::optional<Footprint>> keyframe_footprint_;  // demoFootprint(target_), once computed
   std::optional<ServoStatus> finished_;
   std::string finished_reason_;
 };
