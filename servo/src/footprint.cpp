@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <opencv2/imgproc.hpp>
 
+#include "servotree/servo/fit_verification.hpp"
 #include "servotree/servo/rgbd_geometry.hpp"
 
 namespace servotree::servo {
@@ -189,18 +190,32 @@ FootprintMatch compareFootprints(const Footprint& demo, const Footprint& live, c
                                                                  : std::numeric_limits<double>::infinity();
   if (ratio > params.max_area_ratio) return best;
   const double step = std::max(0.5, params.turn_step_deg) * M_PI / 180.0;
-  for (double turn = 0.0; turn < 2.0 * M_PI; turn += step) {
-    const double iou = iouAt(demo.silhouette, live.silhouette, turn);
-    if (iou > best.iou) best = {iou, turn};
+  const int n = static_cast<int>(std::ceil(2.0 * M_PI / step));
+  std::vector<double> iou(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) iou[static_cast<std::size_t>(k)] = iouAt(demo.silhouette, live.silhouette, k * step);
+  // Each local maximum of the scan refined by a finer look around it; a symmetric block has one
+  // per symmetry (four for a square), all about as good.
+  struct Peak {
+    double iou, turn;
+  };
+  std::vector<Peak> peaks;
+  for (int k = 0; k < n; ++k) {
+    const double here = iou[static_cast<std::size_t>(k)];
+    if (here < iou[static_cast<std::size_t>((k + n - 1) % n)] || here <= iou[static_cast<std::size_t>((k + 1) % n)]) continue;
+    Peak p{here, k * step};
+    for (const double delta : {-0.5, -0.25, 0.25, 0.5}) {
+      const double turn = k * step + delta * step;
+      const double v = iouAt(demo.silhouette, live.silhouette, turn);
+      if (v > p.iou) p = {v, turn};
+    }
+    peaks.push_back(p);
   }
-  // A finer look around the best turn of the coarse search.
-  const double coarse = best.turn_rad;
-  for (const double delta : {-0.5, -0.25, 0.25, 0.5}) {
-    const double turn = coarse + delta * step;
-    const double iou = iouAt(demo.silhouette, live.silhouette, turn);
-    if (iou > best.iou) best = {iou, turn};
-  }
-  best.turn_rad = std::remainder(best.turn_rad, 2.0 * M_PI);
+  if (peaks.empty()) return best;
+  std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.iou > b.iou; });
+  best.iou = peaks.front().iou;
+  best.turn_rad = std::remainder(peaks.front().turn, 2.0 * M_PI);
+  for (const Peak& p : peaks)
+    if (p.iou >= best.iou - params.equivalent_turn_iou) best.equivalent_turns_rad.push_back(std::remainder(p.turn, 2.0 * M_PI));
   best.outline_deviation_m = outlineDeviation(turned(demo.silhouette, best.turn_rad), live.silhouette, params.cell_m);
   return best;
 }
@@ -223,26 +238,17 @@ Eigen::Vector3d fittedObjectCentre(const DemoKeyframe& demo, const Observation& 
   return live.T_base_tcp * (fit_T_live_demo_tcp * (demo.T_base_tcp.inverse() * demo_footprint.centre_base));
 }
 
-std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footprint& demo_footprint,
-                                           const std::vector<LiveObject>& objects, const Observation& live, double min_similarity,
-                                           const FootprintParams& params) {
-  ShapeLocation found;
-  for (const LiveObject& o : objects) {
-    const FootprintMatch m = compareFootprints(demo_footprint, o.footprint, params);
-    if (m.similarity() >= min_similarity && (!found.object || m.similarity() > found.match.similarity())) {
-      found.match = m;
-      found.object = &o;
-    }
-  }
-  if (!found.object) return std::nullopt;
+namespace {
 
-  // Demo object pixels moved on the table (turned about the demo footprint's centre, carried to
-  // the live one's, heights kept) and projected into the live camera.
+// The demo-pixel -> live-pixel affine map of the demo's object pixels moved on the table by
+// `turn` about the demo footprint's centre onto `to` (heights kept) and projected into the live
+// camera, by least squares; nullopt with fewer than 6 pixels that project.
+std::optional<cv::Matx23d> tableMoveInImage(const DemoKeyframe& demo, const Footprint& from_footprint, const Footprint& to,
+                                            double turn_rad, const Observation& live) {
   const Eigen::Isometry3d T_base_demo_cam = demo.T_base_tcp * demo.T_tcp_cam;
   const Eigen::Isometry3d T_live_cam_base = (live.T_base_tcp * live.T_tcp_cam).inverse();
-  const Eigen::Rotation2Dd turn(found.match.turn_rad);
-  const Eigen::Vector3d& from = demo_footprint.centre_base;
-  const Eigen::Vector3d& to = found.object->footprint.centre_base;
+  const Eigen::Rotation2Dd turn(turn_rad);
+  const Eigen::Vector3d& from = from_footprint.centre_base;
   const cv::Rect box = cv::boundingRect(demo.mask);
   const int stride = std::max(1, static_cast<int>(std::sqrt(box.area() / 400.0)));
   std::vector<Eigen::Vector2d> src, dst;
@@ -251,8 +257,8 @@ std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footp
       const float d = demo.view.depth_m.at<float>(v, u);
       if (!demo.mask.at<std::uint8_t>(v, u) || !validDepth(d)) continue;
       const Eigen::Vector3d p = T_base_demo_cam * backProject(demo.view.intrinsics, u, v, d);
-      const Eigen::Vector2d xy = turn * (p.head<2>() - from.head<2>()) + to.head<2>();
-      const Eigen::Vector3d q(xy.x(), xy.y(), p.z() - from.z() + to.z());
+      const Eigen::Vector2d xy = turn * (p.head<2>() - from.head<2>()) + to.centre_base.head<2>();
+      const Eigen::Vector3d q(xy.x(), xy.y(), p.z() - from.z() + to.centre_base.z());
       const std::optional<Eigen::Vector2d> px = project(live.intrinsics, T_live_cam_base * q);
       if (!px) continue;
       src.emplace_back(u, v);
@@ -267,12 +273,59 @@ std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footp
     Y.row(r) << dst[i].x(), dst[i].y();
   }
   const Eigen::MatrixXd A = X.colPivHouseholderQr().solve(Y);  // 3 x 2
+  return cv::Matx23d(A(0, 0), A(1, 0), A(2, 0), A(0, 1), A(1, 1), A(2, 1));
+}
+
+cv::Mat affineFlow(const cv::Matx23d& A, cv::Size size) {
+  cv::Mat flow(size, CV_32FC2);
+  for (int v = 0; v < size.height; ++v) {
+    cv::Vec2f* f = flow.ptr<cv::Vec2f>(v);
+    for (int u = 0; u < size.width; ++u)
+      f[u] = cv::Vec2f(static_cast<float>(A(0, 0) * u + A(0, 1) * v + A(0, 2) - u),
+                       static_cast<float>(A(1, 0) * u + A(1, 1) * v + A(1, 2) - v));
+  }
+  return flow;
+}
+
+}  // namespace
+
+std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footprint& demo_footprint,
+                                           const std::vector<LiveObject>& objects, const Observation& live, double min_similarity,
+                                           const FootprintParams& params) {
+  ShapeLocation found;
+  for (const LiveObject& o : objects) {
+    const FootprintMatch m = compareFootprints(demo_footprint, o.footprint, params);
+    if (m.similarity() >= min_similarity && (!found.object || m.similarity() > found.match.similarity())) {
+      found.match = m;
+      found.object = &o;
+    }
+  }
+  if (!found.object) return std::nullopt;
+  // A symmetric block fits its footprint at several turns; its printed texture (band-passed
+  // grey, which a new colour or light leaves alone) tells which one the demo's is.
+  std::optional<cv::Matx23d> chosen;
+  double best_zncc = -2.0;
+  for (const double turn : found.match.equivalent_turns_rad) {
+    const std::optional<cv::Matx23d> A = tableMoveInImage(demo, demo_footprint, found.object->footprint, turn, live);
+    if (!A) continue;
+    const double zncc = found.match.equivalent_turns_rad.size() == 1 || demo.view.rgb.empty() || live.rgb.empty()
+                            ? 0.0
+                            : textureCorrelation(demo.view.rgb, live.rgb, affineFlow(*A, demo.mask.size()), demo.mask).value_or(-1.0);
+    if (!chosen || zncc > best_zncc) {
+      chosen = A;
+      best_zncc = zncc;
+      found.match.turn_rad = turn;
+    }
+  }
+  if (!chosen) return std::nullopt;
   ObjectLocation& loc = found.location;
-  loc.demo_to_live = cv::Matx23d(A(0, 0), A(1, 0), A(2, 0), A(0, 1), A(1, 1), A(2, 1));
+  const cv::Matx23d& A = *chosen;
+  loc.demo_to_live = A;
+  const cv::Rect box = cv::boundingRect(demo.mask);
   const cv::Point2d c(box.x + 0.5 * box.width, box.y + 0.5 * box.height);
-  loc.offset_px = cv::Point2f(static_cast<float>(A(0, 0) * c.x + A(1, 0) * c.y + A(2, 0) - c.x),
-                              static_cast<float>(A(0, 1) * c.x + A(1, 1) * c.y + A(2, 1) - c.y));
-  loc.turn_rad = std::atan2(A(0, 1), A(0, 0));
+  loc.offset_px = cv::Point2f(static_cast<float>(A(0, 0) * c.x + A(0, 1) * c.y + A(0, 2) - c.x),
+                              static_cast<float>(A(1, 0) * c.x + A(1, 1) * c.y + A(1, 2) - c.y));
+  loc.turn_rad = std::atan2(A(1, 0), A(0, 0));
   return found;
 }
 

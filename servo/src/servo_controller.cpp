@@ -43,23 +43,25 @@ double KeyframeServo::thresholdAt(int step) const {
   return std::max(threshold_, std::min(params_.max_threshold, relaxed));
 }
 
-void KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
   if (!keyframe_footprint_) keyframe_footprint_ = demoFootprint(target_, params_.footprint);
   const std::optional<Footprint>& demo_footprint = *keyframe_footprint_;
-  if (!demo_footprint) return;
+  if (!demo_footprint) return false;
   const Footprint& wanted = *params_.target_object;
   const auto onTarget = [&](const FrameMatch& m) {
     if (!m.fit) return false;
     const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo_footprint, m.fit.fit->T_dst_src);
     return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
   };
-  if (onTarget(match)) return;
+  if (onTarget(match)) return true;
   const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
   const std::optional<ShapeLocation> where =
       locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint);
-  if (!where) return;
+  if (!where) return false;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
-  if (onTarget(started)) match = std::move(started);
+  if (!onTarget(started)) return false;
+  match = std::move(started);
+  return true;
 }
 
 ServoStep KeyframeServo::step(const Observation& live) {
@@ -74,7 +76,7 @@ ServoStep KeyframeServo::step(const Observation& live) {
   out.step = ++steps_;
   out.threshold = thresholdAt(steps_);
   out.match = matchFrame(target_, live, *flow_, params_.match);
-  if (params_.target_object) keepToTarget(live, out.match);
+  const bool on_target = params_.target_object && keepToTarget(live, out.match);
 
   const auto finish = [&](ServoStatus status, const std::string& reason) {
     finished_ = status;
@@ -101,6 +103,13 @@ ServoStep KeyframeServo::step(const Observation& live) {
                                fit.fit->mean_residual_m <= params_.max_mean_residual_m;
     FitVerificationParams verify = params_.verify;
     if (!good_geometry) verify.min_shape_agreement = 0.0;
+    // On the object the selection found by its shape in depth, appearance has nothing left to
+    // tell: a block in another colour or light (or one of several alike) is still that object,
+    // and a flow that struggles with its print from afar would only be refused for it.
+    if (on_target) {
+      verify.max_mapped_colour_error = 0.0;
+      verify.min_zncc = -1.0;
+    }
     const FitVerification verified = params_.verify_fit ? verifyFit(target_, live, out.match, verify) : FitVerification{};
     if (params_.max_mean_colour_error > 0.0 && colour_error > params_.max_mean_colour_error) {
       poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;

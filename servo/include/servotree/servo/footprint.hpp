@@ -45,6 +45,8 @@ struct FootprintParams {
   // not compared (their IoU cannot reach 1 / max_area_ratio).
   double turn_step_deg = 4.0;
   double max_area_ratio = 1.8;
+  // Turns whose IoU is within this of the best are equally good (a square fits at four).
+  double equivalent_turn_iou = 0.04;
 };
 
 struct Footprint {
@@ -79,6 +81,7 @@ std::vector<LiveObject> liveObjects(const Observation& live, const FootprintPara
 struct FootprintMatch {
   double iou = 0.0;       // 0..1, at the best turn
   double turn_rad = 0.0;  // demo -> live turn about the base z axis at that IoU
+  std::vector<double> equivalent_turns_rad;  // every turn about as good (FootprintParams::equivalent_turn_iou), best first
   // At that turn, how far the outlines lie apart where they differ most: the mean of the largest
   // fifth of every outline point's distance to the other outline (both ways). Overlap alone barely tells
   // a 40 mm square from a 44 mm disc (IoU 0.84 at best); their outlines differ by up to 6 mm at
@@ -105,7 +108,9 @@ Eigen::Vector3d fittedObjectCentre(const DemoKeyframe& demo, const Observation& 
 // Where the demo's object is in the live image by shape: the live object whose footprint
 // matches the demo's best (FootprintMatch::similarity at least min_similarity), as a demo-pixel -> live-pixel affine map (the
 // demo's object pixels moved on the table by the footprints' turn and shift, then projected into
-// the live camera; least squares). `rms_colour_error` of the result is 0: colour played no part.
+// the live camera; least squares). Of equally good turns (a symmetric block), the one whose
+// printed texture correlates best (band-passed grey ZNCC). `rms_colour_error` of the result is
+// 0: colour played no part.
 struct ShapeLocation {
   ObjectLocation location;
   FootprintMatch match;

@@ -52,7 +52,8 @@ struct ServoParams {
   // RobustDistance::live_footprint). Blocks of one colour look alike to the flow: a fit that puts
   // the demo's object farther than target_max_offset_m from this object (or no fit) is made
   // again with the flow started on it (locateByShape, similarity at least target_min_similarity), and that
-  // match is used when it puts the object there.
+  // match is used when it puts the object there. A fit on the target is not refused for its
+  // appearance (FitVerificationParams' colour and texture tests), only for its geometry.
   std::optional<Footprint> target_object;
   double target_max_offset_m = 0.03;
   double target_min_similarity = 0.5;
@@ -111,8 +112,9 @@ class KeyframeServo {
   double threshold_;
   OpticalFlow* flow_;
   ServoParams params_;
-  // The match started on params_.target_object when the plain one strayed from it.
-  void keepToTarget(const Observation& live, FrameMatch& match);
+  // The match started on params_.target_object when the plain one strayed from it; whether the
+  // match (either) puts the demo's object on the target.
+  bool keepToTarget(const Observation& live, FrameMatch& match);
 
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
