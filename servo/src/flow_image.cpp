@@ -1,5 +1,6 @@
 #include "servotree/servo/flow_image.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,20 @@ cv::Mat flowInputGray(const cv::Mat& rgb) {
                                 std::to_string(rgb.channels()) + " channels");
   cv::Mat gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  if (getenv("FLOW_RAW")) return gray;
+  // Local contrast normalisation: each pixel's grey level against the mean and spread of its
+  // neighbourhood. A block in another colour, or under another light, shows its print with
+  // another brightness and contrast; the flow's brightness constancy then holds again.
+  cv::Mat g, mean, sq, var;
+  gray.convertTo(g, CV_32F);
+  constexpr double kSigma = 5.0, kFloor = 6.0;
+  cv::GaussianBlur(g, mean, cv::Size(), kSigma);
+  cv::GaussianBlur(g.mul(g), sq, cv::Size(), kSigma);
+  var = sq - mean.mul(mean);
+  cv::Mat spread;
+  cv::sqrt(cv::max(var, 0.0) + kFloor * kFloor, spread);
+  cv::Mat normalised = (g - mean) / spread;
+  normalised.convertTo(gray, CV_8U, 48.0, 128.0);
   return gray;
 }
 

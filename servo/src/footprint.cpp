@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/QR>
 #include <opencv2/imgproc.hpp>
@@ -311,6 +313,7 @@ std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footp
     const double zncc = found.match.equivalent_turns_rad.size() == 1 || demo.view.rgb.empty() || live.rgb.empty()
                             ? 0.0
                             : textureCorrelation(demo.view.rgb, live.rgb, affineFlow(*A, demo.mask.size()), demo.mask).value_or(-1.0);
+    if (getenv("DBG_TARGET")) fprintf(stderr, "  turn %.0f zncc %.3f\n", turn * 180 / M_PI, zncc);
     if (!chosen || zncc > best_zncc) {
       chosen = A;
       best_zncc = zncc;

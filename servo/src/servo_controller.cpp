@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 
 #include "servotree/servo/step_limit.hpp"
 
@@ -53,15 +55,44 @@ bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
     const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo_footprint, m.fit.fit->T_dst_src);
     return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
   };
+  if (getenv("DBG_TARGET")) {
+    if (match.fit) { const Eigen::Vector3d t = fittedObjectCentre(target_, live, *demo_footprint, match.fit.fit->T_dst_src);
+      fprintf(stderr, "plain fit centre %.3f %.3f target %.3f %.3f\n", t.x(), t.y(), wanted.centre_base.x(), wanted.centre_base.y()); }
+    else fprintf(stderr, "plain no fit\n");
+  }
   if (onTarget(match)) return true;
   const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
   const std::optional<ShapeLocation> where =
       locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint);
+  if (getenv("DBG_TARGET")) fprintf(stderr, "located %d\n", (int)bool(where));
   if (!where) return false;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
+  if (getenv("DBG_TARGET")) {
+    if (started.fit) { const Eigen::Vector3d t = fittedObjectCentre(target_, live, *demo_footprint, started.fit.fit->T_dst_src);
+      fprintf(stderr, "started fit centre %.3f %.3f inl %.2f\n", t.x(), t.y(), started.fit.fit->inlier_ratio); }
+    else fprintf(stderr, "started no fit\n");
+  }
   if (!onTarget(started)) return false;
   match = std::move(started);
   return true;
+}
+
+std::optional<Eigen::Isometry3d> KeyframeServo::shapeCorrection(const Observation& live) {
+  if (!keyframe_footprint_) keyframe_footprint_ = demoFootprint(target_, params_.footprint);
+  if (!*keyframe_footprint_) return std::nullopt;
+  const Footprint& demo = **keyframe_footprint_;
+  const std::vector<LiveObject> only{LiveObject{TableCluster{}, *params_.target_object}};
+  const std::optional<ShapeLocation> where = locateByShape(target_, demo, only, live, params_.target_min_similarity, params_.footprint);
+  if (!where) return std::nullopt;
+  // The object's move on the table, demo -> live (base frame): the turn about its centre, then
+  // the shift; the table is at one height in both.
+  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+  move.linear() = Eigen::AngleAxisd(where->match.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Vector3d shift = params_.target_object->centre_base - move.linear() * demo.centre_base;
+  shift.z() = 0.0;
+  move.translation() = shift;
+  // The demo's TCP pose moved with the object, as a correction in the live TCP frame.
+  return live.T_base_tcp.inverse() * move * target_.T_base_tcp;
 }
 
 ServoStep KeyframeServo::step(const Observation& live) {
@@ -126,6 +157,14 @@ ServoStep KeyframeServo::step(const Observation& live) {
     }
     problem = poor.str();
   }
+  // A poor fit on the way to the selected object (the flow could not follow its print from afar):
+  // the object's footprint says where it is and how it is turned, enough for a cautious step.
+  if (!problem.empty() && !cautious && params_.target_object)
+    if (const std::optional<Eigen::Isometry3d> towards = shapeCorrection(live)) {
+      out.correction = *towards;
+      problem = "by the object's shape, the fit being poor: " + problem;
+      cautious = true;
+    }
   if (cautious) {
     // A step on this fit, never convergence: held still, the arm would see the same view and
     // compute the same poor fit again.

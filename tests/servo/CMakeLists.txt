@@ -18,5 +18,6 @@ servotree_add_test(servo_tests
     test_mlp.cpp
     test_table_clusters.cpp
     test_fit_verification.cpp
+    test_footprint.cpp
   LIBS servotree::servo nlohmann_json::nlohmann_json)
 target_include_directories(servo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -45,8 +45,9 @@ struct FootprintParams {
   // not compared (their IoU cannot reach 1 / max_area_ratio).
   double turn_step_deg = 4.0;
   double max_area_ratio = 1.8;
-  // Turns whose IoU is within this of the best are equally good (a square fits at four).
-  double equivalent_turn_iou = 0.04;
+  // Turns whose IoU is within this of the best are about as good (a square fits at four; the
+  // grid makes their IoUs differ by a few hundredths); the texture chooses among them.
+  double equivalent_turn_iou = 0.1;
 };
 
 struct Footprint {

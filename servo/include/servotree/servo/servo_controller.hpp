@@ -53,9 +53,12 @@ struct ServoParams {
   // the demo's object farther than target_max_offset_m from this object (or no fit) is made
   // again with the flow started on it (locateByShape, similarity at least target_min_similarity), and that
   // match is used when it puts the object there. A fit on the target is not refused for its
-  // appearance (FitVerificationParams' colour and texture tests), only for its geometry.
+  // appearance (FitVerificationParams' colour and texture tests), only for its geometry. When
+  // the fit is poor all the same (a print the flow cannot follow from afar), the arm takes a
+  // cautious step by the footprints alone: the demo's TCP pose moved with its object onto the
+  // target, never convergence.
   std::optional<Footprint> target_object;
-  double target_max_offset_m = 0.03;
+  double target_max_offset_m = 0.01;
   double target_min_similarity = 0.5;
   FootprintParams footprint;
 
@@ -115,6 +118,9 @@ class KeyframeServo {
   // The match started on params_.target_object when the plain one strayed from it; whether the
   // match (either) puts the demo's object on the target.
   bool keepToTarget(const Observation& live, FrameMatch& match);
+  // The correction that puts the TCP where the demo's was, moved with the demo's object onto
+  // params_.target_object (their footprints' turn and shift); none without footprints.
+  std::optional<Eigen::Isometry3d> shapeCorrection(const Observation& live);
 
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
