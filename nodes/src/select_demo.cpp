@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "servotree/servo/camera_mounting.hpp"
+
 
 namespace servotree::nodes {
 
@@ -20,9 +22,28 @@ bt::PortsList SelectDemo::providedPorts() {
   ports.insert(bt::OutputPort<std::string>("demo", "{demo}", "name of the selected demonstration"));
   ports.insert(bt::OutputPort<std::string>("object", "{object}", "target object of the selected demonstration"));
   ports.insert(bt::OutputPort<double>("score", "{score}", "the selected demonstration's distance (lower is better)"));
+  ports.insert(bt::InputPort<bool>("check_mounting", true,
+                                   "FAILURE when the fingers in the wrist view are not where the pool's demonstrations "
+                                   "saw them (the camera moved on the hand; servo/camera_mounting.hpp)"));
   ports.insert(reasonPort());
   return ports;
 }
+
+namespace {
+
+// What is wrong with the wrist camera's mounting against the pool's first demonstration, if the
+// fingers are as open in both and anything is; empty otherwise.
+std::string mountingProblem(const servo::DemoSet& pool, const servo::Observation& live) {
+  constexpr double kSameOpening_m = 0.002;
+  if (pool.empty()) return {};
+  const servo::DemoFrame& first = pool[0].first();
+  if (first.depth_m.empty() || first.depth_m.size() != live.depth_m.size() || live.depth_m.type() != CV_32FC1 ||
+      std::abs(first.gripper_width_m - live.gripper_width_m) > kSameOpening_m)
+    return {};
+  return servo::checkCameraMounting(first.depth_m, live.depth_m).problem;
+}
+
+}  // namespace
 
 bt::NodeStatus SelectDemo::tick() {
   const double max_score = prepareRanking();
@@ -30,6 +51,11 @@ bt::NodeStatus SelectDemo::tick() {
   TaskContext& ctx = context();
   const auto started = std::chrono::steady_clock::now();
   const servo::Observation live = arm().observe();
+  if (input<bool>("check_mounting"))
+    if (const std::string problem = mountingProblem(ctx.pool, live); !problem.empty()) {
+      emitStep("select", "refused: " + problem, JsonObject().add("mounting", problem));
+      return fail(problem);
+    }
   servo::Ranking ranking;
   try {
     ranking = ranker_.rank(ctx, live, ctx.selections++);

@@ -293,7 +293,7 @@ cv::Mat affineFlow(const cv::Matx23d& A, cv::Size size) {
 
 std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footprint& demo_footprint,
                                            const std::vector<LiveObject>& objects, const Observation& live, double min_similarity,
-                                           const FootprintParams& params) {
+                                           const FootprintParams& params, double preferred_turn_rad) {
   ShapeLocation found;
   for (const LiveObject& o : objects) {
     const FootprintMatch m = compareFootprints(demo_footprint, o.footprint, params);
@@ -304,22 +304,34 @@ std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footp
   }
   if (!found.object) return std::nullopt;
   // A symmetric block fits its footprint at several turns; its printed texture (band-passed
-  // grey, which a new colour or light leaves alone) tells which one the demo's is.
-  std::optional<cv::Matx23d> chosen;
-  double best_zncc = -2.0;
+  // grey, which a new colour or light leaves alone) tells which one the demo's is, when it
+  // clearly does. Otherwise (a disc, a faint print) the turn nearest `preferred_turn_rad`: a
+  // servo asking step after step then keeps one turn instead of swinging between equals.
+  struct Candidate {
+    cv::Matx23d A;
+    double turn, zncc;
+  };
+  std::vector<Candidate> candidates;
   for (const double turn : found.match.equivalent_turns_rad) {
     const std::optional<cv::Matx23d> A = tableMoveInImage(demo, demo_footprint, found.object->footprint, turn, live);
     if (!A) continue;
-    const double zncc = found.match.equivalent_turns_rad.size() == 1 || demo.view.rgb.empty() || live.rgb.empty()
-                            ? 0.0
-                            : textureCorrelation(demo.view.rgb, live.rgb, affineFlow(*A, demo.mask.size()), demo.mask).value_or(-1.0);
-    if (getenv("DBG_TARGET")) fprintf(stderr, "  turn %.0f zncc %.3f\n", turn * 180 / M_PI, zncc);
-    if (!chosen || zncc > best_zncc) {
-      chosen = A;
-      best_zncc = zncc;
-      found.match.turn_rad = turn;
-    }
+    const bool compare = found.match.equivalent_turns_rad.size() > 1 && !demo.view.rgb.empty() && !live.rgb.empty();
+    const double zncc =
+        compare ? textureCorrelation(demo.view.rgb, live.rgb, affineFlow(*A, demo.mask.size()), demo.mask).value_or(-1.0) : 0.0;
+    candidates.push_back({*A, turn, zncc});
   }
+  if (candidates.empty()) return std::nullopt;
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.zncc > b.zncc; });
+  const Candidate* pick = &candidates.front();
+  const bool texture_decides = candidates.size() == 1 || (pick->zncc >= params.min_texture_zncc &&
+                                                          pick->zncc - candidates[1].zncc >= params.min_texture_margin);
+  if (!texture_decides)
+    for (const Candidate& c : candidates)
+      if (std::abs(std::remainder(c.turn - preferred_turn_rad, 2 * M_PI)) <
+          std::abs(std::remainder(pick->turn - preferred_turn_rad, 2 * M_PI)))
+        pick = &c;
+  found.match.turn_rad = pick->turn;
+  const std::optional<cv::Matx23d> chosen = pick->A;
   if (!chosen) return std::nullopt;
   ObjectLocation& loc = found.location;
   const cv::Matx23d& A = *chosen;

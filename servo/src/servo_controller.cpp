@@ -63,9 +63,10 @@ bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
   if (onTarget(match)) return true;
   const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
   const std::optional<ShapeLocation> where =
-      locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint);
+      locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
   if (getenv("DBG_TARGET")) fprintf(stderr, "located %d\n", (int)bool(where));
   if (!where) return false;
+  last_turn_rad_ = where->match.turn_rad;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
   if (getenv("DBG_TARGET")) {
     if (started.fit) { const Eigen::Vector3d t = fittedObjectCentre(target_, live, *demo_footprint, started.fit.fit->T_dst_src);
@@ -82,8 +83,10 @@ std::optional<Eigen::Isometry3d> KeyframeServo::shapeCorrection(const Observatio
   if (!*keyframe_footprint_) return std::nullopt;
   const Footprint& demo = **keyframe_footprint_;
   const std::vector<LiveObject> only{LiveObject{TableCluster{}, *params_.target_object}};
-  const std::optional<ShapeLocation> where = locateByShape(target_, demo, only, live, params_.target_min_similarity, params_.footprint);
+  const std::optional<ShapeLocation> where =
+      locateByShape(target_, demo, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
   if (!where) return std::nullopt;
+  last_turn_rad_ = where->match.turn_rad;
   // The object's move on the table, demo -> live (base frame): the turn about its centre, then
   // the shift; the table is at one height in both.
   Eigen::Isometry3d move = Eigen::Isometry3d::Identity();

@@ -8,31 +8,17 @@
 #include <string>
 
 #include "servotree/servo/footprint.hpp"
-#include "servotree/sim/renderer.hpp"
-#include "servotree/sim/sim_robot.hpp"
 #include "servotree/sim/variations.hpp"
 #include "servotree/sim/visual.hpp"
-#include "servotree/sim/world.hpp"
+#include "home_view.hpp"
 #include "sim_test_util.hpp"
 
 using namespace servotree;
 
 namespace {
 
-struct HomeView {
-  servo::Observation live;
-  cv::Mat ids;  // CV_16UC1 object ids
-};
-
-HomeView homeView(const sim::SceneSpec& scene, std::uint64_t seed) {
-  sim::World world(scene, seed);
-  world.stepFor(0.25);
-  sim::SimRobot robot(world);
-  HomeView out;
-  out.live = robot.observe();
-  out.ids = robot.renderWrist().mask;
-  return out;
-}
+using sim::test::HomeView;
+using sim::test::homeView;
 
 // The demo keyframe of block `index` in `view`: its pixels as the foreground mask.
 servo::DemoKeyframe keyframeOf(const HomeView& view, int index) {

@@ -48,6 +48,11 @@ struct FootprintParams {
   // Turns whose IoU is within this of the best are about as good (a square fits at four; the
   // grid makes their IoUs differ by a few hundredths); the texture chooses among them.
   double equivalent_turn_iou = 0.1;
+  // The print decides between such turns when its correlation reaches min_texture_zncc and beats
+  // the next turn's by min_texture_margin (a square's print measured 0.5 at its own turn, 0.3-0.4
+  // at the others, on development scenes; a disc's checker under another light 0.1 everywhere).
+  double min_texture_zncc = 0.2;
+  double min_texture_margin = 0.1;
 };
 
 struct Footprint {
@@ -110,7 +115,9 @@ Eigen::Vector3d fittedObjectCentre(const DemoKeyframe& demo, const Observation& 
 // matches the demo's best (FootprintMatch::similarity at least min_similarity), as a demo-pixel -> live-pixel affine map (the
 // demo's object pixels moved on the table by the footprints' turn and shift, then projected into
 // the live camera; least squares). Of equally good turns (a symmetric block), the one whose
-// printed texture correlates best (band-passed grey ZNCC). `rms_colour_error` of the result is
+// printed texture correlates best (band-passed grey ZNCC) when it does so clearly
+// (FootprintParams::min_texture_zncc, min_texture_margin), else the one nearest
+// preferred_turn_rad. `rms_colour_error` of the result is
 // 0: colour played no part.
 struct ShapeLocation {
   ObjectLocation location;
@@ -119,6 +126,6 @@ struct ShapeLocation {
 };
 std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footprint& demo_footprint,
                                            const std::vector<LiveObject>& objects, const Observation& live, double min_similarity,
-                                           const FootprintParams& params = {});
+                                           const FootprintParams& params = {}, double preferred_turn_rad = 0.0);
 
 }  // namespace servotree::servo

@@ -125,6 +125,7 @@ class KeyframeServo {
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
   std::optional<std::optional<Footprint>> keyframe_footprint_;  // demoFootprint(target_), once computed
+  double last_turn_rad_ = 0.0;  // the footprint turn used last (locateByShape's preferred turn)
   std::optional<ServoStatus> finished_;
   std::string finished_reason_;
 };
