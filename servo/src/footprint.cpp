@@ -117,6 +117,11 @@ std::optional<Footprint> footprintOfPoints(const std::vector<Eigen::Vector3d>& p
   cv::warpAffine(filled, out.silhouette, shift, filled.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
   out.centre_base = Eigen::Vector3d(mean.x() + (cx - half) * params.cell_m, mean.y() + (cy - half) * params.cell_m, mean.z());
   out.area_m2 = m.m00 * params.cell_m * params.cell_m;
+  const std::vector<cv::Point>& outline = *largest;
+  double widest = 0.0;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    for (std::size_t j = i + 1; j < outline.size(); ++j) widest = std::max(widest, cv::norm(outline[i] - outline[j]));
+  out.extent_m = widest * params.cell_m;
   out.points = points.size();
   return out;
 }
@@ -222,6 +227,10 @@ FootprintMatch compareFootprints(const Footprint& demo, const Footprint& live, c
   return best;
 }
 
+bool fitsWhereTheDemosWent(const Footprint& live, const Footprint& demo, const FootprintParams& params) {
+  return live.area_m2 <= params.larger_area_ratio * demo.area_m2 && live.extent_m <= demo.extent_m + params.larger_extent_m;
+}
+
 const LiveObject* liveObjectNear(const std::vector<LiveObject>& objects, const Eigen::Vector3d& point, double max_distance_m) {
   const LiveObject* nearest = nullptr;
   double best = max_distance_m;
@@ -296,6 +305,7 @@ std::optional<ShapeLocation> locateByShape(const DemoKeyframe& demo, const Footp
                                            const FootprintParams& params, double preferred_turn_rad) {
   ShapeLocation found;
   for (const LiveObject& o : objects) {
+    if (!fitsWhereTheDemosWent(o.footprint, demo_footprint, params)) continue;
     const FootprintMatch m = compareFootprints(demo_footprint, o.footprint, params);
     if (m.similarity() >= min_similarity && (!found.object || m.similarity() > found.match.similarity())) {
       found.match = m;

@@ -151,7 +151,17 @@ RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live,
       const LiveObject* object = liveObjectNear(*live_objects, there, params.footprint_near_m);
       out.footprint_similarity = object ? compareFootprints(*demo_footprint, object->footprint, params.footprint).similarity() : 0.0;
       if (object) out.live_footprint = object->footprint;
-      out.value.value += params.w_footprint * (1.0 - *out.footprint_similarity);
+      // Servoing there cannot end in a grasp of the demo's object: the bare table where a block
+      // lay, or something that would not pass where the demo's object went (a distractor).
+      if (!object) {
+        out.value.value = std::numeric_limits<double>::infinity();
+        out.value.note = "no object stands where the fit puts the demo's object (the bare table)";
+      } else if (!fitsWhereTheDemosWent(object->footprint, *demo_footprint, params.footprint)) {
+        out.value.value = std::numeric_limits<double>::infinity();
+        out.value.note = "the object where the fit puts the demo's is larger than it: it would not pass where the demo's went";
+      } else {
+        out.value.value += params.w_footprint * (1.0 - *out.footprint_similarity);
+      }
     }
   }
   out.value.support = out.colour->support;

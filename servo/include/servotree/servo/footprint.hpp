@@ -53,6 +53,12 @@ struct FootprintParams {
   // at the others, on development scenes; a disc's checker under another light 0.1 everywhere).
   double min_texture_zncc = 0.2;
   double min_texture_margin = 0.1;
+  // A live object is too large for a demo's (fitsWhereTheDemosWent is false) when its area is
+  // more than larger_area_ratio times the demo object's or its extent more than larger_extent_m
+  // beyond it: it would not pass where the demo's object went (a 54 mm disc through a 44 mm
+  // disc's hole, a square through a triangle's). The same block measures within 10 % and 2 mm.
+  double larger_area_ratio = 1.3;
+  double larger_extent_m = 0.005;
 };
 
 struct Footprint {
@@ -61,6 +67,7 @@ struct Footprint {
   cv::Mat silhouette;
   Eigen::Vector3d centre_base = Eigen::Vector3d::Zero();  // the centroid (x, y) and the object points' mean z
   double area_m2 = 0.0;
+  double extent_m = 0.0;   // the largest distance across the outline
   std::size_t points = 0;  // object points it was made from
 };
 
@@ -102,6 +109,10 @@ struct FootprintMatch {
 // IoU and its turn. IoU 0 when the areas differ by more than params.max_area_ratio.
 FootprintMatch compareFootprints(const Footprint& demo, const Footprint& live, const FootprintParams& params = {});
 
+// False when `live` is too large to pass where `demo` went (FootprintParams::larger_area_ratio,
+// larger_extent_m); a smaller object of another shape passes.
+bool fitsWhereTheDemosWent(const Footprint& live, const Footprint& demo, const FootprintParams& params = {});
+
 // The live object whose footprint centre lies nearest `point_base` (x, y), if within max_distance_m.
 const LiveObject* liveObjectNear(const std::vector<LiveObject>& objects, const Eigen::Vector3d& point_base,
                                  double max_distance_m);
@@ -112,7 +123,8 @@ Eigen::Vector3d fittedObjectCentre(const DemoKeyframe& demo, const Observation& 
                                    const Eigen::Isometry3d& fit_T_live_demo_tcp);
 
 // Where the demo's object is in the live image by shape: the live object whose footprint
-// matches the demo's best (FootprintMatch::similarity at least min_similarity), as a demo-pixel -> live-pixel affine map (the
+// matches the demo's best (FootprintMatch::similarity at least min_similarity) of those that fit
+// where the demo's went, as a demo-pixel -> live-pixel affine map (the
 // demo's object pixels moved on the table by the footprints' turn and shift, then projected into
 // the live camera; least squares). Of equally good turns (a symmetric block), the one whose
 // printed texture correlates best (band-passed grey ZNCC) when it does so clearly

@@ -65,8 +65,10 @@ struct RobustDistanceParams {
   double w_texture = 50.0;
   double w_shape = 250.0;
   // The footprint term: w_footprint * (1 - similarity) of the demo's object footprint against
-  // the live object the fit puts it on (footprint.hpp; similarity 0 when no object stands within
-  // footprint_near_m of where the fit puts the demo's object: the bare table). On development
+  // the live object the fit puts it on (footprint.hpp). Infinite when no object stands within
+  // footprint_near_m of where the fit puts the demo's object (the bare table where a block lay)
+  // or the object there would not pass where the demo's went (fitsWhereTheDemosWent: a
+  // distractor too wide for every hole). On development
   // scenes with every block in one colour a block's demo scored 0.88-0.95 on its own block,
   // 0.25-0.57 on the square or the disc of nearly its size and under 0.05 on the others.
   FootprintParams footprint;
@@ -74,9 +76,11 @@ struct RobustDistanceParams {
   double footprint_near_m = 0.03;
   // Selection looks for the demo's object by shape (locateByShape, similarity at least
   // relocate_min_similarity) when the fit put it on a footprint less similar than
-  // relocate_below_similarity, and keeps that match when it scores better. 0 disables it.
+  // relocate_below_similarity, and keeps that match when it scores better. 0 disables it. The
+  // floor is low: a match on an object of another shape pays its footprint term, so it wins only
+  // when no demo finds a better one (a block no demonstration showed).
   double relocate_below_similarity = 0.75;
-  double relocate_min_similarity = 0.7;
+  double relocate_min_similarity = 0.1;
 };
 struct RobustDistance {
   DistanceValue value;

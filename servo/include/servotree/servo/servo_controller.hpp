@@ -59,7 +59,7 @@ struct ServoParams {
   // target, never convergence.
   std::optional<Footprint> target_object;
   double target_max_offset_m = 0.01;
-  double target_min_similarity = 0.5;
+  double target_min_similarity = 0.05;  // the target is known: any likeness places it
   FootprintParams footprint;
 
   // The forward-backward check drops flow that the backward pass does not confirm: along the
