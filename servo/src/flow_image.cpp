@@ -1,6 +1,5 @@
 #include "servotree/servo/flow_image.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -16,7 +15,6 @@ cv::Mat flowInputGray(const cv::Mat& rgb) {
                                 std::to_string(rgb.channels()) + " channels");
   cv::Mat gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-  if (getenv("FLOW_RAW")) return gray;
   // Local contrast normalisation: each pixel's grey level against the mean and spread of its
   // neighbourhood. A block in another colour, or under another light, shows its print with
   // another brightness and contrast; the flow's brightness constancy then holds again.

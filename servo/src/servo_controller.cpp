@@ -4,8 +4,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 #include "servotree/servo/step_limit.hpp"
 
@@ -55,24 +53,13 @@ bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
     const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo_footprint, m.fit.fit->T_dst_src);
     return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
   };
-  if (getenv("DBG_TARGET")) {
-    if (match.fit) { const Eigen::Vector3d t = fittedObjectCentre(target_, live, *demo_footprint, match.fit.fit->T_dst_src);
-      fprintf(stderr, "plain fit centre %.3f %.3f target %.3f %.3f\n", t.x(), t.y(), wanted.centre_base.x(), wanted.centre_base.y()); }
-    else fprintf(stderr, "plain no fit\n");
-  }
   if (onTarget(match)) return true;
   const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
   const std::optional<ShapeLocation> where =
       locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
-  if (getenv("DBG_TARGET")) fprintf(stderr, "located %d\n", (int)bool(where));
   if (!where) return false;
   last_turn_rad_ = where->match.turn_rad;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
-  if (getenv("DBG_TARGET")) {
-    if (started.fit) { const Eigen::Vector3d t = fittedObjectCentre(target_, live, *demo_footprint, started.fit.fit->T_dst_src);
-      fprintf(stderr, "started fit centre %.3f %.3f inl %.2f\n", t.x(), t.y(), started.fit.fit->inlier_ratio); }
-    else fprintf(stderr, "started no fit\n");
-  }
   if (!onTarget(started)) return false;
   match = std::move(started);
   return true;
