@@ -15,11 +15,11 @@ namespace {
 
 constexpr std::uint64_t kSceneSeed = 1000;  // the first evaluation scene
 
-void BM_SelectDemo(benchmark::State& state, BenchPool& pool) {
+void BM_SelectDemo(benchmark::State& state, BenchPool& pool, const std::string& distance) {
   SimRig rig(pool.scene(), pool.load(), kSceneSeed);
   bt::Tree tree = rig.factory->createTreeFromText(
       R"(<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T">)"
-      R"(<SelectDemo distance="reprojection" part="grasp"/></BehaviorTree></root>)");
+      R"(<SelectDemo distance=")" + distance + R"(" part="grasp"/></BehaviorTree></root>)");
   const auto first = std::chrono::steady_clock::now();
   if (tree.tickOnce() != bt::NodeStatus::SUCCESS) state.SkipWithError("SelectDemo found no demonstration");
   const double first_tick_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - first).count();
@@ -32,7 +32,8 @@ void BM_SelectDemo(benchmark::State& state, BenchPool& pool) {
   state.counters["first_tick_ms"] = 1e3 * first_tick_s;
   state.counters["rendering_ms"] = 1e3 * clock.exclusiveSeconds(ShareClock::kRendering) / ticks;
   state.counters["flow_ms"] = 1e3 * clock.exclusiveSeconds(ShareClock::kFlow) / ticks;
-  // The distances around the flow: grey images, warping the live view, colour differences.
+  // The distances around the flow: grey images, warping the live view, colour differences, the
+  // robust distance's footprints and fits.
   state.counters["ranking_rest_ms"] = 1e3 * clock.exclusiveSeconds(ShareClock::kRanking) / ticks;
   state.counters["load1"] = loadAverage1();
 }
@@ -40,11 +41,13 @@ void BM_SelectDemo(benchmark::State& state, BenchPool& pool) {
 }  // namespace
 
 void registerSelectDemoBenchmarks(BenchPool& pool) {
-  benchmark::RegisterBenchmark("BM_SelectDemo/reprojection",
-                               [&pool](benchmark::State& state) { BM_SelectDemo(state, pool); })
-      ->UseRealTime()
-      ->MeasureProcessCPUTime()
-      ->Unit(benchmark::kMillisecond);
+  // robust: SelectDemo's default; reprojection: the paper's distance, the default before it.
+  for (const std::string distance : {"robust", "reprojection"})
+    benchmark::RegisterBenchmark(("BM_SelectDemo/" + distance).c_str(),
+                                 [&pool, distance](benchmark::State& state) { BM_SelectDemo(state, pool, distance); })
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace servotree::bench

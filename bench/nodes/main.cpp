@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "  BM_ServoGraspPart/direct, /node   a demo's grasp part replayed by SequenceTracker directly\n"
     "                                    and by a ServoToFrame node ticked by the engine\n"
     "  BM_SortingEpisode/...             trees/shape_sorting.xml to its end, with time shares\n"
-    "  BM_SelectDemo/reprojection        one SelectDemo tick over the pool\n"
+    "  BM_SelectDemo/robust|reprojection one SelectDemo tick over the pool, by that distance\n"
     "\n"
     "  --pool=DIR  the demonstration pool: every block of scenes 0-9 (30 demos), e.g. the one\n"
     "              `servotree run --sim` keeps in its cache. Also SERVOTREE_BENCH_POOL=DIR.\n"

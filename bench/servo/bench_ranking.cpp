@@ -36,6 +36,7 @@ SERVO_RANKING_BENCH(reprojection_fast, DistanceKind::Reprojection, "dis:preset=f
 SERVO_RANKING_BENCH(reprojection_medium, DistanceKind::Reprojection, "dis:preset=medium");
 SERVO_RANKING_BENCH(point_quality_fast, DistanceKind::PointQuality, "dis:preset=fast");
 SERVO_RANKING_BENCH(learned_fast, DistanceKind::Learned, "dis:preset=fast");
+SERVO_RANKING_BENCH(robust_medium, DistanceKind::Robust, "dis:preset=medium");
 SERVO_RANKING_BENCH(learned_medium, DistanceKind::Learned, "dis:preset=medium");
 SERVO_RANKING_BENCH(random, DistanceKind::Random, "dis");
 

@@ -106,7 +106,8 @@ void relocateByShape(const DemoKeyframe& target, const Observation& live, Optica
   if (!demo_footprint) return;
   const std::optional<ShapeLocation> where =
       locateByShape(target, *demo_footprint, live_objects, live, robust.relocate_min_similarity, robust.footprint);
-  if (!where) return;
+  // Only an object clearly more like the demo's than where the fit landed is worth a new flow.
+  if (!where || where->match.similarity() < *scored.footprint_similarity + robust.relocate_min_gain) return;
   FrameMatch moved = matchFrameFrom(target, live, flow, where->location, params);
   RobustDistance rescored = robustDistance(target, live, moved, robust, &live_objects);
   if (!(rescored.value.value < scored.value.value)) return;

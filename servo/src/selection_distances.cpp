@@ -145,7 +145,8 @@ RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live,
   out.value.value = params.w_raw * std::min(out.colour->raw_error, params.raw_cap) +
                     params.w_mapped * out.colour->mapped_error + params.w_texture * (1.0 - std::max(0.0, out.zncc.value_or(0.0))) +
                     params.w_shape * (1.0 - (out.shape ? out.shape->score() : 0.0));
-  if (live_objects) {
+  // No object seen at all (no table plane found, an empty table): the footprints cannot judge.
+  if (live_objects && !live_objects->empty()) {
     if (const std::optional<Footprint> demo_footprint = demoFootprint(demo, params.footprint)) {
       const Eigen::Vector3d there = fittedObjectCentre(demo, live, *demo_footprint, match.fit.fit->T_dst_src);
       const LiveObject* object = liveObjectNear(*live_objects, there, params.footprint_near_m);

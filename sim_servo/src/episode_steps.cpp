@@ -19,6 +19,13 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// `key`'s text, or "" when it is missing or null (a selection where no candidate scored has
+// "best": null).
+std::string textOf(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 }  // namespace
 
 EpisodeSteps::EpisodeSteps(const sim::World& world) : world_(world) {
@@ -88,9 +95,9 @@ void EpisodeSteps::close() {
   nlohmann::json row;
   row["step"] = steps_.size() + 1;
   row["in_hand"] = step_.in_hand;
-  row["selected_demo"] = step_.select.value("best", "");
+  row["selected_demo"] = textOf(step_.select, "best");
   row["selected_block"] = "";
-  row["distance"] = step_.select.value("distance", "");
+  row["distance"] = textOf(step_.select, "distance");
   nlohmann::json candidates = nlohmann::json::array();
   if (step_.select.contains("candidates"))
     for (const nlohmann::json& c : step_.select["candidates"]) {

@@ -81,6 +81,7 @@ struct RobustDistanceParams {
   // when no demo finds a better one (a block no demonstration showed).
   double relocate_below_similarity = 0.75;
   double relocate_min_similarity = 0.1;
+  double relocate_min_gain = 0.2;  // the object found must be this much more similar than where the fit landed
 };
 struct RobustDistance {
   DistanceValue value;
@@ -93,7 +94,8 @@ struct RobustDistance {
   std::string summary() const;  // "raw 80.2, mapped 12.3, zncc 0.61, shape 0.93/0.88, footprint 0.91"
 };
 // `live_objects` (liveObjects of the live view, computed once per selection): the objects the
-// footprint term compares with; null leaves the term out.
+// footprint term compares with; null or empty (no table plane found, nothing on it) leaves the
+// term out.
 RobustDistance robustDistance(const DemoKeyframe& demo, const Observation& live, const FrameMatch& match,
                               const RobustDistanceParams& params = {}, const std::vector<LiveObject>* live_objects = nullptr);
 
