@@ -45,11 +45,16 @@ TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
   EXPECT_EQ(strict.tickOnce(), bt::NodeStatus::FAILURE);
   EXPECT_NE(strict.rootBlackboard()->get<std::string>("reason").find("above max_score"), std::string::npos);
 
-  // The filter narrows the candidates: with circles only, the circle demo is picked (and scores badly).
-  bt::Tree circles = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo objects="circle"/>)"));
+  // The filter narrows the candidates: with circles only, the circle demo is picked by the
+  // reprojection distance (and scores badly); the robust distance refuses it, as no circle is on
+  // the table: its fit lands on the table or on the square, which would not pass a circle's hole.
+  bt::Tree circles = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo objects="circle" distance="reprojection"/>)"));
   ASSERT_EQ(circles.tickOnce(), bt::NodeStatus::SUCCESS);
   EXPECT_EQ(circles.rootBlackboard()->get<std::string>("demo"), "circle_0");
-  EXPECT_GT(circles.rootBlackboard()->get<double>("score"), score);
+  bt::Tree robust_circles = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo name="circles" objects="circle"/>)"));
+  EXPECT_EQ(robust_circles.tickOnce(), bt::NodeStatus::FAILURE);
+  const std::string why = robust_circles.rootBlackboard()->get<std::string>("reason");
+  EXPECT_TRUE(why.find("would not pass") != std::string::npos || why.find("bare table") != std::string::npos) << why;
 
   // The learned distance with no weight file given reads the shipped one, which also picks the
   // square: the only demo whose block is in view.

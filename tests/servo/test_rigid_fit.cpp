@@ -174,6 +174,9 @@ TEST_F(ServoRenderedFit, GroundTruthFlowRecoversCameraMotion) {
 TEST_F(ServoRenderedFit, DisFlowRecoversCameraMotion) {
   // The whole static scene moves rigidly with the camera, so every pixel is a correspondence;
   // on the block alone DIS's smoothing towards the table's flow biases the tilt by ~0.15 deg.
+  // The flow's input is contrast-normalised (flowInputGray), which costs about a hundredth of a
+  // degree here against plain grey (0.115 against under 0.1) and keeps the flow working when
+  // the light or the object's colour changes.
   const cv::Mat flow = makeOpticalFlow("dis:preset=medium")->compute(demo_.view.rgb, live_.view.rgb);
   const cv::Mat everything(demo_.view.rgb.size(), CV_8UC1, cv::Scalar(255));
   const Correspondences c = findCorrespondences(demo_.view, everything, live_.view, flow);
@@ -181,7 +184,7 @@ TEST_F(ServoRenderedFit, DisFlowRecoversCameraMotion) {
   ASSERT_TRUE(r) << r.message;
   EXPECT_GT(r.fit->inlier_ratio, 0.5);
   EXPECT_LT(translationError_m(r.fit->T_dst_src, T_live_demo_), 0.5e-3);
-  EXPECT_LT(rotationError_rad(r.fit->T_dst_src, T_live_demo_), 0.1 * kDeg);
+  EXPECT_LT(rotationError_rad(r.fit->T_dst_src, T_live_demo_), 0.15 * kDeg);
 }
 
 }  // namespace
