@@ -28,9 +28,14 @@ MountingCheck checkCameraMounting(const cv::Mat& demo_depth, const cv::Mat& live
   out.compared = true;
   const int either = cv::countNonZero(a | b);
   out.iou = either > 0 ? static_cast<double>(cv::countNonZero(a & b)) / either : 0.0;
-  cv::Mat grown;
-  cv::dilate(a, grown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  out.outside_fraction = static_cast<double>(cv::countNonZero(b & ~grown)) / static_cast<double>(out.live_pixels);
+  // Demo finger pixels (shrunk by a pixel: the outline may round either way) where the live
+  // camera reads something beyond the fingers' depth.
+  cv::Mat inner;
+  cv::erode(a, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  const cv::Mat live_reads = (live_depth > 0.0f);
+  const cv::Mat live_far = live_reads & ~b;
+  const int with_reading = cv::countNonZero(inner & live_reads);
+  out.uncovered_fraction = with_reading > 0 ? static_cast<double>(cv::countNonZero(inner & live_far)) / with_reading : 0.0;
   // Phase correlation of the smoothed silhouettes: the shift of the live fingers against the
   // demo's, to a fraction of a pixel.
   cv::Mat fa, fb;
@@ -40,11 +45,12 @@ MountingCheck checkCameraMounting(const cv::Mat& demo_depth, const cv::Mat& live
   cv::GaussianBlur(fb, fb, cv::Size(), 1.5);
   const cv::Point2d shift = cv::phaseCorrelate(fa, fb);
   out.shift_px = std::hypot(shift.x, shift.y);
-  if (out.outside_fraction > params.max_outside_fraction) {
+  if (out.uncovered_fraction > params.max_uncovered_fraction) {
     std::ostringstream why;
     why.precision(3);
-    why << "the gripper's fingers are not where the demonstrations saw them (" << 100.0 * out.outside_fraction
-        << " % of their pixels outside, at most " << 100.0 * params.max_outside_fraction << " %; shifted by about "
+    why << "the gripper's fingers are not where the demonstrations saw them (" << 100.0 * out.uncovered_fraction
+        << " % of where they were shows something farther, at most " << 100.0 * params.max_uncovered_fraction
+        << " %; shifted by about "
         << out.shift_px << " px): the wrist camera is not mounted as when they were recorded; check its mounting and T_tcp_cam";
     out.problem = why.str();
   }

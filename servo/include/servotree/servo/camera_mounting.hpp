@@ -20,17 +20,19 @@ struct MountingCheckParams {
   double max_finger_depth_m = 0.18;
   // Fewer finger pixels than this in either view: nothing to compare (fingers out of view).
   std::size_t min_pixels = 40;
-  // Live finger pixels farther than one pixel outside the demo's silhouette: at most this
-  // fraction of them. Counting only the live pixels outside lets missing readings (a depth
-  // camera's dropouts at the fingers' edges) pass; the camera 6 mm and 2 degrees off put 2-47 %
-  // of them outside in the simulation (scenes 300-311; the shift's direction decides), the camera
-  // as mounted none.
-  double max_outside_fraction = 0.02;
+  // The demo's finger pixels where the live depth reads something farther (the fingers are
+  // not there any more): at most this fraction of those the live image has a reading for.
+  // Only the demo's silhouette is looked at, so something else near the camera (a tall post
+  // beside the hand) does not count, and live pixels without a reading (a depth camera's
+  // dropouts at the fingers' edges) are left out. The camera 6 mm and 2 degrees off leaves
+  // 4-41 % of them uncovered in the simulation (scenes 300-311; the shift's direction decides),
+  // the camera as mounted none.
+  double max_uncovered_fraction = 0.02;
 };
 
 struct MountingCheck {
   std::size_t demo_pixels = 0, live_pixels = 0;  // finger pixels in each view
-  double outside_fraction = 0.0;  // of the live finger pixels, those outside the demo's silhouette (grown by a pixel)
+  double uncovered_fraction = 0.0;  // of the demo's finger pixels (with a live reading), those the live fingers leave
   double shift_px = 0.0;   // how far the live fingers lie from the demo's (phase correlation of the silhouettes), for the message
   double iou = 0.0;        // of the two finger silhouettes as they are
   bool compared = false;   // both views show enough of the fingers
