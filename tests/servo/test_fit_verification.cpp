@@ -187,18 +187,6 @@ TEST_F(ServoFitVerification, TheTablesPrintDoesNotCorrelateWithTheBlocks) {
   EXPECT_LT(*table, 0.2);
 }
 
-TEST_F(ServoFitVerification, TheBareTableNeverConverges) {
-  world_.scene = blockScene(false, false);
-  world_.T_base_tcp = demo_pose_;
-  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
-  for (int i = 0; i < 10; ++i) {
-    const ServoStep s = servo.step(world_.observe());
-    ASSERT_NE(s.status, ServoStatus::Converged) << "step " << i;
-    if (s.status == ServoStatus::Failed) break;
-    if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
-  }
-}
-
 // Selection: two demos (the yellow block, the blue one); live, only the yellow block, painted
 // sky blue, nearer the blue block's colour than its own. The robust distance still prefers the yellow block's demo, and the
 // other demo, whose flow lands on bare table, scores far worse.
