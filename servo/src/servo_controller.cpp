@@ -43,22 +43,33 @@ double KeyframeServo::thresholdAt(int step) const {
   return std::max(threshold_, std::min(params_.max_threshold, relaxed));
 }
 
-bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+const Footprint* KeyframeServo::keyframeFootprint() {
   if (!keyframe_footprint_) keyframe_footprint_ = demoFootprint(target_, params_.footprint);
-  const std::optional<Footprint>& demo_footprint = *keyframe_footprint_;
-  if (!demo_footprint) return false;
+  return *keyframe_footprint_ ? &**keyframe_footprint_ : nullptr;
+}
+
+std::optional<ShapeLocation> KeyframeServo::locateTarget(const Observation& live) {
+  const Footprint* demo = keyframeFootprint();
+  if (!demo) return std::nullopt;
+  const std::vector<LiveObject> only{LiveObject{TableCluster{}, *params_.target_object}};
+  std::optional<ShapeLocation> where =
+      locateByShape(target_, *demo, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
+  if (where) last_turn_rad_ = where->match.turn_rad;
+  return where;
+}
+
+bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+  const Footprint* demo = keyframeFootprint();
+  if (!demo) return false;
   const Footprint& wanted = *params_.target_object;
   const auto onTarget = [&](const FrameMatch& m) {
     if (!m.fit) return false;
-    const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo_footprint, m.fit.fit->T_dst_src);
+    const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo, m.fit.fit->T_dst_src);
     return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
   };
   if (onTarget(match)) return true;
-  const std::vector<LiveObject> only{LiveObject{TableCluster{}, wanted}};
-  const std::optional<ShapeLocation> where =
-      locateByShape(target_, *demo_footprint, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
+  const std::optional<ShapeLocation> where = locateTarget(live);
   if (!where) return false;
-  last_turn_rad_ = where->match.turn_rad;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
   if (!onTarget(started)) return false;
   match = std::move(started);
@@ -66,14 +77,9 @@ bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
 }
 
 std::optional<Eigen::Isometry3d> KeyframeServo::shapeCorrection(const Observation& live) {
-  if (!keyframe_footprint_) keyframe_footprint_ = demoFootprint(target_, params_.footprint);
-  if (!*keyframe_footprint_) return std::nullopt;
-  const Footprint& demo = **keyframe_footprint_;
-  const std::vector<LiveObject> only{LiveObject{TableCluster{}, *params_.target_object}};
-  const std::optional<ShapeLocation> where =
-      locateByShape(target_, demo, only, live, params_.target_min_similarity, params_.footprint, last_turn_rad_);
+  const std::optional<ShapeLocation> where = locateTarget(live);
   if (!where) return std::nullopt;
-  last_turn_rad_ = where->match.turn_rad;
+  const Footprint& demo = *keyframeFootprint();
   // The object's move on the table, demo -> live (base frame): the turn about its centre, then
   // the shift; the table is at one height in both.
   Eigen::Isometry3d move = Eigen::Isometry3d::Identity();

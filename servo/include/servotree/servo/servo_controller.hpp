@@ -121,6 +121,11 @@ class KeyframeServo {
   // The correction that puts the TCP where the demo's was, moved with the demo's object onto
   // params_.target_object (their footprints' turn and shift); none without footprints.
   std::optional<Eigen::Isometry3d> shapeCorrection(const Observation& live);
+  // The keyframe's object footprint (computed once); null when its mask and depth give none.
+  const Footprint* keyframeFootprint();
+  // params_.target_object in the live view by shape (locateByShape), preferring the last turn
+  // used, which it then remembers.
+  std::optional<ShapeLocation> locateTarget(const Observation& live);
 
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
