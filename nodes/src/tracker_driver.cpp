@@ -28,14 +28,13 @@ DriverTick TrackerDriver::tick() {
       return t;
     case servo::TrackerActionKind::MoveTcp: {
       const robot::CommandResult c = robot_->commandTcp(robot::TcpTarget::fullPose(t.action.T_base_tcp_goal));
-      if (!c) {
-        error_ = "goal refused: " + c.error;
-        robot_->halt();
-        tracker_->halt();
-        t.error = error_;
-        return t;
-      }
-      break;
+      if (c) break;
+      // Nothing moves; the tracker may go on past a servo target that was only a view.
+      if (tracker_->goalRefused("goal refused: " + c.error)) break;
+      error_ = tracker_->failure();
+      robot_->halt();
+      t.error = error_;
+      return t;
     }
     case servo::TrackerActionKind::SetGripper:
       robot_->commandGripper(t.action.gripper);

@@ -89,6 +89,7 @@ SequenceTracker::SequenceTracker(const Demonstration& demo, const std::string& p
 void SequenceTracker::advance() {
   ++current_;
   servo_.reset();
+  fitted_target_pose_.reset();
   item_ticks_ = 0;
   commands_ = 0;
   gripper_sent_ = false;
@@ -106,6 +107,8 @@ void SequenceTracker::reset() {
   gripper_widths_.clear();
   anchor_T_base_tcp_.reset();
   converged_.clear();
+  fitted_target_pose_.reset();
+  reached_by_fit_.clear();
 }
 
 void SequenceTracker::halt() {
@@ -114,6 +117,25 @@ void SequenceTracker::halt() {
     failed_ = true;
     failure_ = "halted";
   }
+}
+
+bool SequenceTracker::reachByFit() {
+  const bool on_the_way = current_ < plan_.size() && plan_[current_].kind == PlanItem::Kind::Servo &&
+                          !isBeforeGripperChange(*demo_, plan_[current_].frame);
+  if (!on_the_way || !fitted_target_pose_) return false;
+  anchor_T_base_tcp_ = fitted_target_pose_;
+  anchor_frame_ = plan_[current_].frame;
+  reached_by_fit_.push_back(plan_[current_].frame);
+  advance();
+  return true;
+}
+
+bool SequenceTracker::goalRefused(const std::string& reason) {
+  if (reachByFit()) return true;
+  failed_ = true;
+  failure_ = reason;
+  servo_.reset();
+  return false;
 }
 
 TrackerAction SequenceTracker::fail(TrackerAction a, const std::string& reason) {
@@ -220,9 +242,13 @@ TrackerAction SequenceTracker::stepGripper(const PlanItem& item, const Observati
 }
 
 TrackerAction SequenceTracker::waitForRest(const PlanItem& item, TrackerAction a) {
-  if (item_ticks_ > params_.wait_for_rest_limit)
+  if (item_ticks_ > params_.wait_for_rest_limit) {
+    // Towards a view at the edge of the arm's reach the joints slow down and the motion does
+    // not end: as for a refused goal, the last good fit says where the view is.
+    if (reachByFit()) return a;
     return fail(a, "demo '" + demo_->name + "' frame " + std::to_string(item.frame) + ": the arm did not come to rest in " +
                        std::to_string(params_.wait_for_rest_limit) + " ticks");
+  }
   a.kind = TrackerActionKind::Wait;
   a.reason = "arm moving";
   return a;
@@ -246,6 +272,7 @@ TrackerAction SequenceTracker::stepServo(const PlanItem& item, const Observation
       return a;
     }
     case ServoStatus::Moving:
+      fitted_target_pose_ = live.T_base_tcp * s.correction;
       a.kind = TrackerActionKind::MoveTcp;
       a.T_base_tcp_goal = *s.T_base_tcp_goal;
       a.servo = std::move(s);

@@ -93,6 +93,17 @@ IkResult solveIk(const Eigen::Isometry3d& target, const JointVector& q_seed, con
   std::ostringstream s;
   s << "no joint solution within limits: closest TCP is " << best.position_error_m * 1000 << " mm and "
     << best.angle_error_rad * 180 / M_PI << " deg away";
+  // Which joints hold it back: those the closest solution leaves at their limits.
+  if (best.q) {
+    std::string at_limit;
+    for (int i = 0; i < 7; ++i) {
+      const bool low = (*best.q)[i] <= lo[i] + 1e-4, high = (*best.q)[i] >= hi[i] - 1e-4;
+      if (!low && !high) continue;
+      at_limit += (at_limit.empty() ? "" : ", ") + std::string("joint ") + std::to_string(i + 1) + " at its " +
+                  (low ? "lower" : "upper") + " limit";
+    }
+    s << " (" << (at_limit.empty() ? "no joint at its limit: beyond the arm's reach" : at_limit) << ")";
+  }
   best.message = s.str();
   best.q.reset();
   return best;

@@ -55,27 +55,105 @@ TEST_F(ServoSequence, PlanServoesStartAndPreGraspAndReplaysTheRest) {
   EXPECT_GT(plan[0].threshold, ThresholdParams{}.tight);
 }
 
-TEST_F(ServoSequence, ReplaysThePartRelativeToWhereTheBlockNowIs) {
-  // The block has moved since the demo; the grasp must follow it. The block has turned against
-  // the table, so DIS smooths some of the table's flow into the block's: full resolution, the
-  // forward-backward check and a shrunk mask keep that bias well under a degree.
-  world_.intrinsics = defaultIntrinsics(256, 256);
-  demo_ = makeGraspDemo(world_);
-  SequenceParams params;
-  params.servo.match.check_consistency = true;
-  params.servo.match.correspondences.mask_erosion_px = 4;
-  const Eigen::Isometry3d M = Eigen::Translation3d(0.012, -0.008, 0.0) * Eigen::AngleAxisd(0.12, Eigen::Vector3d::UnitZ());
-  for (Box& b : world_.scene.boxes) b.T_world_box = M * b.T_world_box;
-  world_.T_base_tcp = gripperDown(0.025, 0.01, 0.29, 0.2 - 0.1);
-  SequenceTracker tracker(demo_, "grasp", *flow_, params);
+// The block has moved since the demo; the grasp must follow it. The block has turned against
+// the table, so DIS smooths some of the table's flow into the block's: full resolution, the
+// forward-backward check and a shrunk mask keep that bias well under a degree.
+class ServoSequenceMovedBlock : public ServoSequence {
+ protected:
+  ServoSequenceMovedBlock() {
+    world_.intrinsics = defaultIntrinsics(256, 256);
+    demo_ = makeGraspDemo(world_);
+    params_.servo.match.check_consistency = true;
+    params_.servo.match.correspondences.mask_erosion_px = 4;
+    for (Box& b : world_.scene.boxes) b.T_world_box = moved_ * b.T_world_box;
+    world_.T_base_tcp = gripperDown(0.025, 0.01, 0.29, 0.2 - 0.1);
+  }
+  const Eigen::Isometry3d moved_ =
+      Eigen::Translation3d(0.012, -0.008, 0.0) * Eigen::AngleAxisd(0.12, Eigen::Vector3d::UnitZ());
+  SequenceParams params_;
+};
+
+TEST_F(ServoSequenceMovedBlock, ReplaysThePartRelativeToWhereTheBlockNowIs) {
+  SequenceTracker tracker(demo_, "grasp", *flow_, params_);
   const Run r = run(tracker);
   ASSERT_EQ(r.last.kind, TrackerActionKind::Done) << r.last.reason;
   EXPECT_EQ(r.gripper, (std::vector<GripperCommand>{GripperCommand::kClose}));
-  const Eigen::Isometry3d expected = M * demo_.frames[5].T_base_tcp;
+  const Eigen::Isometry3d expected = moved_ * demo_.frames[5].T_base_tcp;
   EXPECT_LT(translationError_m(world_.T_base_tcp, expected), 2e-3);
   EXPECT_LT(rotationError_rad(world_.T_base_tcp, expected), 1.0 * kDeg);
   EXPECT_TRUE(tracker.finished());
+  EXPECT_TRUE(tracker.reachedByFit().empty());
   EXPECT_EQ(tracker.step(world_.observe()).kind, TrackerActionKind::Done);
+}
+
+TEST_F(ServoSequenceMovedBlock, AViewBeyondReachCountsAsReachedWhereItsFitPutsItAndThePartGoesOn) {
+  // The robot refuses the first goal towards the start view (out of its reach): that view only
+  // shows the block from afar, and its fit says where the block is, so the part goes on from
+  // the pose the fit gives without visiting it, and the grasp keyframe is servoed as before.
+  SequenceTracker tracker(demo_, "grasp", *flow_, params_);
+  const Eigen::Isometry3d start = world_.T_base_tcp;
+  const TrackerAction first = tracker.step(world_.observe());
+  ASSERT_EQ(first.kind, TrackerActionKind::MoveTcp) << first.reason;
+  ASSERT_EQ(first.item, 0u);
+  ASSERT_TRUE(first.servo);
+  EXPECT_TRUE(tracker.goalRefused("goal refused: out of reach"));
+  EXPECT_EQ(tracker.reachedByFit(), (std::vector<std::size_t>{0}));
+  EXPECT_EQ(world_.T_base_tcp.matrix(), start.matrix());  // nothing moved
+  const TrackerAction next = tracker.step(world_.observe());
+  ASSERT_EQ(next.kind, TrackerActionKind::MoveTcp);
+  EXPECT_EQ(next.item, 1u);  // the replay after the start view
+  const Eigen::Isometry3d fitted_view = start * first.servo->correction;
+  const Eigen::Isometry3d expected_waypoint =
+      fitted_view * demo_.frames[0].T_base_tcp.inverse() * demo_.frames[next.frame].T_base_tcp;
+  EXPECT_LT(translationError_m(next.T_base_tcp_goal, expected_waypoint), 1e-9);
+  world_.T_base_tcp = next.T_base_tcp_goal;
+  const Run r = run(tracker);
+  ASSERT_EQ(r.last.kind, TrackerActionKind::Done) << r.last.reason;
+  EXPECT_EQ(r.gripper, (std::vector<GripperCommand>{GripperCommand::kClose}));
+  ASSERT_EQ(tracker.converged().size(), 1u);  // the pre-grasp keyframe only
+  EXPECT_EQ(tracker.converged()[0].frame, 4u);
+  const Eigen::Isometry3d expected = moved_ * demo_.frames[5].T_base_tcp;
+  EXPECT_LT(translationError_m(world_.T_base_tcp, expected), 2e-3);
+  EXPECT_LT(rotationError_rad(world_.T_base_tcp, expected), 1.0 * kDeg);
+}
+
+TEST_F(ServoSequenceMovedBlock, AGoalRefusedAtTheKeyframeBeforeTheGraspFailsThePart) {
+  // There the fingers need the pose itself: no going on without it.
+  SequenceTracker tracker(demo_, "grasp", *flow_, params_);
+  TrackerAction a;
+  for (int i = 0; i < 200; ++i) {
+    a = tracker.step(world_.observe());
+    ASSERT_NE(a.kind, TrackerActionKind::Failed) << a.reason;
+    ASSERT_NE(a.kind, TrackerActionKind::SetGripper);
+    if (a.kind == TrackerActionKind::MoveTcp && a.servo && a.frame == 4) break;
+    if (a.kind == TrackerActionKind::MoveTcp) world_.T_base_tcp = a.T_base_tcp_goal;
+  }
+  ASSERT_EQ(a.frame, 4u);
+  EXPECT_FALSE(tracker.goalRefused("goal refused: out of reach"));
+  EXPECT_TRUE(tracker.reachedByFit().empty());
+  const TrackerAction failed = tracker.step(world_.observe());
+  EXPECT_EQ(failed.kind, TrackerActionKind::Failed);
+  EXPECT_EQ(failed.reason, "goal refused: out of reach");
+}
+
+TEST_F(ServoSequenceMovedBlock, AMotionTowardsAViewThatNeverComesToRestCountsAsReachedByItsFit) {
+  // Near the edge of the arm's reach the joints slow down and the motion does not end.
+  params_.wait_for_rest_limit = 5;
+  SequenceTracker tracker(demo_, "grasp", *flow_, params_);
+  const TrackerAction first = tracker.step(world_.observe());
+  ASSERT_EQ(first.kind, TrackerActionKind::MoveTcp) << first.reason;
+  Observation moving = world_.observe();
+  moving.arm_at_rest = false;
+  TrackerAction a;
+  int waits = 0;
+  for (; waits < 20; ++waits) {
+    a = tracker.step(moving);
+    if (a.kind != TrackerActionKind::Wait) break;
+  }
+  EXPECT_GE(waits, 3);
+  ASSERT_EQ(a.kind, TrackerActionKind::MoveTcp) << a.reason;
+  EXPECT_EQ(a.item, 1u);
+  EXPECT_EQ(tracker.reachedByFit(), (std::vector<std::size_t>{0}));
 }
 
 TEST_F(ServoSequence, MissingBlockFailsWithAReason) {

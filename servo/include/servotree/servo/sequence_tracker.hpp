@@ -108,6 +108,19 @@ class SequenceTracker {
   // executed is never mistaken for the pose it leads to.
   TrackerAction step(const Observation& live);
 
+  // The robot refused the last MoveTcp goal (no joint solution, outside the workspace). On the
+  // way to a servo target that only shows the object from afar (not the last before a gripper
+  // change, where the fingers need the pose itself), the pose that target stands for need not
+  // be visited: where the demo started its view can lie beyond the arm's reach when its object
+  // lay elsewhere. The servo's last step (on a good fit, or a cautious one on a poor fit or the
+  // object's footprint) already says where the demo's object is, so the target counts as reached there (the
+  // anchor of the replay, as a converged servo's is, but not in converged()) and the part goes
+  // on. Returns whether it did so; otherwise the part fails with `reason`. The same holds for a
+  // motion towards such a target that does not come to rest (SequenceParams::wait_for_rest_limit).
+  bool goalRefused(const std::string& reason);
+  // Servo targets taken as reached by goalRefused so far (their frames).
+  const std::vector<std::size_t>& reachedByFit() const { return reached_by_fit_; }
+
   // Starts the part again from its first item (what a re-ticked node does).
   void reset();
   // Stops where it is: the next step() reports Failed("halted") until reset().
@@ -128,6 +141,8 @@ class SequenceTracker {
   // Wait while the arm still executes the last goal; Failed after wait_for_rest_limit ticks.
   TrackerAction waitForRest(const PlanItem& item, TrackerAction a);
   Eigen::Isometry3d replayGoal(std::size_t frame) const;
+  // goalRefused's way on: the current servo item reached by its last good fit, when it may be.
+  bool reachByFit();
   void advance();
   TrackerAction fail(TrackerAction a, const std::string& reason);
 
@@ -147,6 +162,10 @@ class SequenceTracker {
   std::optional<Eigen::Isometry3d> anchor_T_base_tcp_;
   std::size_t anchor_frame_ = 0;
   std::vector<ConvergedServo> converged_;
+  // Where the current servo item's last step that moved the arm put the target's pose (the
+  // live pose times its whole correction).
+  std::optional<Eigen::Isometry3d> fitted_target_pose_;
+  std::vector<std::size_t> reached_by_fit_;
 };
 
 }  // namespace servotree::servo
