@@ -3,6 +3,7 @@
 // Ground truth (block poses and status) is used here to set scenes up and to judge, never by a node.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,10 +72,12 @@ struct Rig {
   std::unique_ptr<bt::BehaviorTreeFactory> factory = std::make_unique<bt::BehaviorTreeFactory>();
   std::vector<StepEvent> events;
 
-  explicit Rig(servo::DemoSet pool, std::uint64_t scene_seed = 0, bool render = true) {
+  explicit Rig(servo::DemoSet pool, std::uint64_t scene_seed = 0, bool render = true,
+               const std::function<void(sim::SimRobotOptions&)>& configure = {}) {
     world = std::make_unique<sim::World>(shapeSorting(), scene_seed);
     sim::SimRobotOptions options;
     options.render = render;
+    if (configure) configure(options);
     robot = std::make_unique<sim::SimRobot>(*world, options);
     context->robot = robot.get();
     context->pool = std::move(pool);

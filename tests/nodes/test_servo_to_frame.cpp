@@ -35,3 +35,17 @@ TEST(ServoToFrame, HaltedMidwayLeavesTheArmStopped) {
   EXPECT_LT((rig.world->T_base_tcp().translation() - rest.translation()).norm(), 1e-4);
   EXPECT_LT(rig.world->jointVelocities().norm(), 0.01);
 }
+
+TEST(ServoToFrame, AStartViewBeyondTheArmsReachIsPassedAndTheBlockGripped) {
+  // The demo started its view 30 cm above the table; this robot's workspace ends at 25 cm, so
+  // every goal towards that view is refused. The view's fit says where the block is: the part
+  // goes on from there and closes the fingers on the block.
+  Rig rig(recordedPool({"square"}), 0, true, [](sim::SimRobotOptions& o) { o.workspace.max_m.z() = 0.25; });
+  rig.moveBlock("square", 0.02, -0.01, 5 * M_PI / 180);
+  bt::Tree tree =
+      rig.factory->createTreeFromText(treeXml(R"(<ServoToFrame name="reach" demo="square_0" part="grasp"/>)"));
+  ASSERT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), bt::NodeStatus::SUCCESS)
+      << tree.rootBlackboard()->get<std::string>("reason");
+  EXPECT_TRUE(rig.context->holding(rig.world->gripperWidth())) << "finger opening " << rig.world->gripperWidth();
+  EXPECT_LT(rig.world->T_base_tcp().translation().z(), 0.25 + 1e-6);
+}
