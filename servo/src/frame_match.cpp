@@ -246,6 +246,30 @@ FrameMatch matchFrameFrom(const DemoKeyframe& demo, const Observation& observed,
   return matchAlong(demo, live, std::move(f), params);
 }
 
+FrameMatch matchFrameByGeometry(const DemoKeyframe& demo, const Observation& observed, OpticalFlow& flow,
+                                const MatchParams& params) {
+  checkRgbdView(rgbdView(observed), "live observation");
+  MatchParams p = params;
+  // Locating the object first and the lost test compare colours: nothing here does.
+  p.locate_object = p.locate_when_lost = false;
+  const cv::Mat demo_shape = geometryImage(demo.view.depth_m);
+  DemoLiveFlow f = demoToLiveFlow(demo, demo_shape, observed.rgb, geometryImage(observed.depth_m), flow, p);
+  // Correspondences only where the shape has structure (near steps in depth): on a flat face
+  // the flow is only what the smoothing carried in from the outline, and it biases the fit.
+  cv::Mat gx, gy, magnitude;
+  cv::Sobel(demo_shape, gx, CV_32F, 1, 0);
+  cv::Sobel(demo_shape, gy, CV_32F, 0, 1);
+  cv::magnitude(gx, gy, magnitude);
+  cv::Mat structure = magnitude > 40.0f;
+  cv::dilate(structure, structure, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+  DemoKeyframe edges = demo;
+  edges.mask = cv::Mat();  // a new image: assigning the expression would write into the demo's mask
+  cv::bitwise_and(demo.mask, structure, edges.mask);
+  // The outline is what this match follows: no erosion of the mask towards it.
+  p.correspondences.mask_erosion_px = 0;
+  return matchAlong(edges, observed, std::move(f), p);
+}
+
 std::optional<double> meanInlierColourError(const FrameMatch& match) {
   if (!match.fit || match.fit.fit->inlier_count == 0) return std::nullopt;
   const Correspondences& c = match.correspondences;

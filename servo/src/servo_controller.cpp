@@ -26,6 +26,9 @@ KeyframeServo::KeyframeServo(DemoKeyframe target, double threshold, OpticalFlow&
   if (!(params_.max_step_m > 0.0 && params_.max_step_rad > 0.0))
     throw std::invalid_argument("KeyframeServo: max_step_m and max_step_rad must be positive");
   if (params_.step_limit < 1) throw std::invalid_argument("KeyframeServo: step_limit must be >= 1");
+  if (!(params_.reversal_gain_factor > 0.0 && params_.reversal_gain_factor <= 1.0) ||
+      !(params_.min_gain_share > 0.0 && params_.min_gain_share <= 1.0))
+    throw std::invalid_argument("KeyframeServo: reversal_gain_factor and min_gain_share must be in (0, 1]");
   if (params_.relax_factor_per_step < 1.0)
     throw std::invalid_argument("KeyframeServo: relax_factor_per_step must be >= 1");
 }
@@ -35,6 +38,8 @@ void KeyframeServo::reset() {
   consecutive_fit_failures_ = 0;
   finished_.reset();
   finished_reason_.clear();
+  last_correction_.reset();
+  damping_ = 1.0;
 }
 
 double KeyframeServo::thresholdAt(int step) const {
@@ -58,20 +63,26 @@ std::optional<ShapeLocation> KeyframeServo::locateTarget(const Observation& live
   return where;
 }
 
-bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+bool KeyframeServo::fitOnTarget(const Observation& live, const FrameMatch& match) {
   const Footprint* demo = keyframeFootprint();
-  if (!demo) return false;
-  const Footprint& wanted = *params_.target_object;
-  const auto onTarget = [&](const FrameMatch& m) {
-    if (!m.fit) return false;
-    const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo, m.fit.fit->T_dst_src);
-    return (there.head<2>() - wanted.centre_base.head<2>()).norm() <= params_.target_max_offset_m;
-  };
-  if (onTarget(match)) return true;
+  if (!demo || !match.fit) return false;
+  const Eigen::Vector3d there = fittedObjectCentre(target_, live, *demo, match.fit.fit->T_dst_src);
+  return (there.head<2>() - params_.target_object->centre_base.head<2>()).norm() <= params_.target_max_offset_m;
+}
+
+bool KeyframeServo::fitsAgree(const FrameMatch& a, const FrameMatch& b) const {
+  const Eigen::Isometry3d d = a.fit.fit->T_dst_src.inverse() * b.fit.fit->T_dst_src;
+  return d.translation().norm() <= params_.geometry_agreement_m &&
+         Eigen::AngleAxisd(d.linear()).angle() <= params_.geometry_agreement_rad;
+}
+
+bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
+  if (!keyframeFootprint()) return false;
+  if (fitOnTarget(live, match)) return true;
   const std::optional<ShapeLocation> where = locateTarget(live);
   if (!where) return false;
   FrameMatch started = matchFrameFrom(target_, live, *flow_, where->location, params_.match);
-  if (!onTarget(started)) return false;
+  if (!fitOnTarget(live, started)) return false;
   match = std::move(started);
   return true;
 }
@@ -91,6 +102,45 @@ std::optional<Eigen::Isometry3d> KeyframeServo::shapeCorrection(const Observatio
   return live.T_base_tcp.inverse() * move * target_.T_base_tcp;
 }
 
+std::string KeyframeServo::judge(const Observation& live, const FrameMatch& match, bool on_target, bool appearance,
+                                 bool& cautious) const {
+  cautious = false;
+  const FitResult& fit = match.fit;
+  if (!fit) return std::string("no fit (") + toString(fit.reason) + "): " + fit.message;
+  std::ostringstream poor;
+  const double colour_error = appearance && params_.max_mean_colour_error > 0.0 ? *meanInlierColourError(match) : 0.0;
+  // The shape test needs a fit good by its geometry: a poor one (few inliers, from a start far
+  // from the keyframe) puts parts of the object where they are not even on the right block.
+  // Poor fits are judged by their appearance alone and then only ever take a cautious step.
+  const bool good_geometry =
+      fit.fit->inlier_ratio >= params_.min_inlier_ratio && fit.fit->mean_residual_m <= params_.max_mean_residual_m;
+  FitVerificationParams verify = params_.verify;
+  if (!good_geometry) verify.min_shape_agreement = 0.0;
+  // On the object the selection found by its shape in depth, appearance has nothing left to
+  // tell: a block in another colour or light (or one of several alike) is still that object,
+  // and a flow that struggles with its print from afar would only be refused for it. A match
+  // made on the geometry alone is judged by its geometry alone.
+  if (on_target || !appearance) {
+    verify.max_mapped_colour_error = 0.0;
+    verify.min_zncc = -1.0;
+  }
+  const FitVerification verified = params_.verify_fit ? verifyFit(target_, live, match, verify) : FitVerification{};
+  if (params_.max_mean_colour_error > 0.0 && colour_error > params_.max_mean_colour_error) {
+    poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
+  } else if (!verified.accepted()) {
+    poor << "poor fit, not the demo's object: " << verified.problem;
+  } else {
+    if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
+      poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;
+    else if (fit.fit->mean_residual_m > params_.max_mean_residual_m)
+      poor << "poor fit: mean residual " << fit.fit->mean_residual_m * 1000.0 << " mm above "
+           << params_.max_mean_residual_m * 1000.0 << " mm";
+    cautious = !poor.str().empty() && params_.cautious_min_inlier_ratio > 0.0 &&
+               fit.fit->inlier_ratio >= params_.cautious_min_inlier_ratio;
+  }
+  return poor.str();
+}
+
 ServoStep KeyframeServo::step(const Observation& live) {
   ServoStep out;
   if (finished_) {
@@ -102,8 +152,6 @@ ServoStep KeyframeServo::step(const Observation& live) {
   }
   out.step = ++steps_;
   out.threshold = thresholdAt(steps_);
-  out.match = matchFrame(target_, live, *flow_, params_.match);
-  const bool on_target = params_.target_object && keepToTarget(live, out.match);
 
   const auto finish = [&](ServoStatus status, const std::string& reason) {
     finished_ = status;
@@ -113,45 +161,31 @@ ServoStep KeyframeServo::step(const Observation& live) {
     out.T_base_tcp_goal.reset();
   };
 
-  std::string problem;
   bool cautious = false;  // poor geometry, but enough agreeing inliers to step towards the fit
-  const FitResult& fit = out.match.fit;
-  if (!fit) {
-    problem = std::string("no fit (") + toString(fit.reason) + "): " + fit.message;
-  } else {
-    out.correction = fit.fit->T_dst_src;
+  out.match = matchFrame(target_, live, *flow_, params_.match);
+  const bool on_target = params_.target_object && keepToTarget(live, out.match);
+  std::string problem = judge(live, out.match, on_target, true, cautious);
+  // The shape of the scene in depth as well: another light turns a block's shading and moves
+  // the hand's shadow over it, a new colour or print changes the grey image, and the flow on
+  // it then follows neither, while the shape is the demo's. The grey image's fit is kept when
+  // the shape's agrees with it (it is the more precise on a print); the shape's is taken when
+  // the grey image gives no good fit or one the shape contradicts.
+  if (params_.match_geometry) {
+    FrameMatch by_shape = matchFrameByGeometry(target_, live, *flow_, params_.match);
+    bool shape_cautious = false;
+    const bool shape_good = (!params_.target_object || fitOnTarget(live, by_shape)) &&
+                            judge(live, by_shape, false, false, shape_cautious).empty() && !shape_cautious;
+    const bool grey_good = problem.empty() && !cautious;
+    if (shape_good && (!grey_good || !fitsAgree(out.match, by_shape))) {
+      out.match = std::move(by_shape);
+      out.by_geometry = true;
+      problem.clear();
+      cautious = false;
+    }
+  }
+  if (out.match.fit) {
+    out.correction = out.match.fit.fit->T_dst_src;
     out.loss = servoLoss(out.correction, params_.loss);
-    std::ostringstream poor;
-    const double colour_error = params_.max_mean_colour_error > 0.0 ? *meanInlierColourError(out.match) : 0.0;
-    // The shape test needs a fit good by its geometry: a poor one (few inliers, from a start far
-    // from the keyframe) puts parts of the object where they are not even on the right block.
-    // Poor fits are judged by their appearance alone and then only ever take a cautious step.
-    const bool good_geometry = fit.fit->inlier_ratio >= params_.min_inlier_ratio &&
-                               fit.fit->mean_residual_m <= params_.max_mean_residual_m;
-    FitVerificationParams verify = params_.verify;
-    if (!good_geometry) verify.min_shape_agreement = 0.0;
-    // On the object the selection found by its shape in depth, appearance has nothing left to
-    // tell: a block in another colour or light (or one of several alike) is still that object,
-    // and a flow that struggles with its print from afar would only be refused for it.
-    if (on_target) {
-      verify.max_mapped_colour_error = 0.0;
-      verify.min_zncc = -1.0;
-    }
-    const FitVerification verified = params_.verify_fit ? verifyFit(target_, live, out.match, verify) : FitVerification{};
-    if (params_.max_mean_colour_error > 0.0 && colour_error > params_.max_mean_colour_error) {
-      poor << "poor fit: inliers' mean colour error " << colour_error << " above " << params_.max_mean_colour_error;
-    } else if (!verified.accepted()) {
-      poor << "poor fit, not the demo's object: " << verified.problem;
-    } else {
-      if (fit.fit->inlier_ratio < params_.min_inlier_ratio)
-        poor << "poor fit: inlier ratio " << fit.fit->inlier_ratio << " below " << params_.min_inlier_ratio;
-      else if (fit.fit->mean_residual_m > params_.max_mean_residual_m)
-        poor << "poor fit: mean residual " << fit.fit->mean_residual_m * 1000.0 << " mm above "
-             << params_.max_mean_residual_m * 1000.0 << " mm";
-      cautious = !poor.str().empty() && params_.cautious_min_inlier_ratio > 0.0 &&
-                 fit.fit->inlier_ratio >= params_.cautious_min_inlier_ratio;
-    }
-    problem = poor.str();
   }
   // A poor fit on the way to the selected object (the flow could not follow its print from afar):
   // the object's footprint says where it is and how it is turned, enough for a cautious step.
@@ -190,8 +224,17 @@ ServoStep KeyframeServo::step(const Observation& live) {
   consecutive_fit_failures_ = 0;
 
   // The commanded move is a limited fraction of the correction along the same screw motion.
+  // A correction that points back against the last one (by more than half a millimetre) means
+  // the last move overshot: near some keyframes the fit swings between two readings a few
+  // millimetres apart, and at full gain the arm then swings with it until the step limit.
+  // Each reversal shrinks the gain (ServoParams::reversal_gain_factor, down to min_gain_share).
   Eigen::Isometry3d move = out.correction;
-  if (params_.gain < 1.0) move = scaleMotion(move, params_.gain);
+  if (last_correction_ && last_correction_->translation().dot(out.correction.translation()) < 0.0 &&
+      out.correction.translation().norm() > 0.0005)
+    damping_ = std::max(params_.min_gain_share, damping_ * params_.reversal_gain_factor);
+  last_correction_ = out.correction;
+  const double gain = params_.gain * damping_;
+  if (gain < 1.0) move = scaleMotion(move, gain);
   move = limitStep(move, params_.max_step_m, params_.max_step_rad);
   out.T_base_tcp_goal = live.T_base_tcp * move;
 

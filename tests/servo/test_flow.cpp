@@ -199,6 +199,30 @@ TEST(ServoFlowImage, FlattenBackgroundKeepsTheObjectAndAMargin) {
   EXPECT_THROW(flattenBackground(gray, cv::Mat(10, 10, CV_8UC1), 2), std::invalid_argument);
 }
 
+TEST(ServoFlowImage, GeometryImageShowsStepsInDepthAndNothingElse) {
+  // A table sloping away from the camera with a 4 cm block on it, and holes in the reading.
+  cv::Mat depth(96, 96, CV_32FC1);
+  for (int v = 0; v < 96; ++v)
+    for (int u = 0; u < 96; ++u) depth.at<float>(v, u) = 0.30f + 0.001f * static_cast<float>(v);
+  depth(cv::Rect(16, 16, 32, 32)) -= 0.04f;
+  depth(cv::Rect(70, 60, 3, 3)) = 0.0f;
+  depth.at<float>(80, 20) = std::nanf("");
+  const cv::Mat g = geometryImage(depth);
+  ASSERT_EQ(g.type(), CV_8UC1);
+  ASSERT_EQ(g.size(), depth.size());
+  const auto at = [&](int v, int u) { return static_cast<int>(g.at<std::uint8_t>(v, u)); };
+  EXPECT_NEAR(at(75, 40), 128, 2);  // the evenly sloping table, far from the block
+  EXPECT_NEAR(at(32, 32), 128, 2);  // the block's flat top, far from its outline
+  EXPECT_NEAR(at(61, 71), 128, 8);  // missing readings are no step
+  EXPECT_NEAR(at(80, 20), 128, 8);
+  EXPECT_LT(at(32, 17), 100);       // just inside the outline: nearer than around it
+  EXPECT_GT(at(32, 14), 156);       // just outside: farther
+  // The same shape nearer the camera (every depth shorter) is the same image.
+  const cv::Mat nearer = geometryImage(depth - 0.05f);
+  EXPECT_LE(cv::norm(nearer, g, cv::NORM_INF), 2.0);
+  EXPECT_THROW(geometryImage(cv::Mat(8, 8, CV_8UC1)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace servotree::servo
 

@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "servotree/servo/servo_controller.hpp"
 #include "servotree/servo/servo_loss.hpp"
@@ -104,6 +105,26 @@ TEST_F(ServoClosedLoop, SeededDisplacementsUpTo3cmAnd15DegreesConverge) {
       ++converged;
   }
   EXPECT_GE(converged, 19);  // 95 %
+}
+
+TEST_F(ServoClosedLoop, AnArmThatOvershootsEveryMoveTwofoldStillConverges) {
+  // Each move lands twice as far as commanded, so the next correction points back as far as
+  // the last: at full gain the servo would swing about the keyframe for ever. Every reversal
+  // halves the gain (down to a quarter), and the swing dies out.
+  world_.T_base_tcp = gripperDown(0.012, -0.008, 0.285, 0.2 + 4 * kDeg);
+  ServoParams params;
+  params.match_geometry = false;
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
+  ServoStep s;
+  int steps = 0;
+  for (; steps < 40 && s.status != ServoStatus::Converged && s.status != ServoStatus::Failed; ++steps) {
+    s = servo.step(world_.observe());
+    if (!s.T_base_tcp_goal) continue;
+    const Eigen::Isometry3d move = world_.T_base_tcp.inverse() * *s.T_base_tcp_goal;
+    world_.T_base_tcp = world_.T_base_tcp * move * move;
+  }
+  ASSERT_EQ(s.status, ServoStatus::Converged) << s.reason;
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 3e-3);
 }
 
 TEST_F(ServoClosedLoop, SixDofModeAlsoRemovesRollAndPitch) {
@@ -208,6 +229,7 @@ TEST_F(ServoClosedLoop, SameBlockInAnotherColourIsRefusedOnlyByTheFormerColourCh
   params.match.locate_object = false;
   params.match.locate_when_lost = false;
   params.match.check_consistency = false;
+  params.match_geometry = false;  // the grey image's checks are what this test is about
   ServoParams former = params;
   former.max_mean_colour_error = 80.0;
   former.verify_fit = false;
@@ -239,6 +261,7 @@ TEST_F(ServoClosedLoop, OtherLightIsRefusedByTheFormerColourCheckAndServoedToByD
   const Eigen::Isometry3d start = gripperDown(0.015, -0.01, 0.29, 0.2 + 8 * kDeg);
   world_.T_base_tcp = start;
   ServoParams former;
+  former.match_geometry = false;  // the grey image's checks are what this test is about
   former.max_mean_colour_error = 80.0;
   former.verify_fit = false;
   KeyframeServo plain(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, former);
@@ -249,6 +272,7 @@ TEST_F(ServoClosedLoop, OtherLightIsRefusedByTheFormerColourCheckAndServoedToByD
   for (const bool balance : {true, false}) {
     world_.T_base_tcp = start;
     ServoParams params = balance ? former : ServoParams();
+    params.match_geometry = false;
     params.match.balance_colours = balance;
     KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);
     ServoStep s;
@@ -261,11 +285,40 @@ TEST_F(ServoClosedLoop, OtherLightIsRefusedByTheFormerColourCheckAndServoedToByD
   }
 }
 
+TEST_F(ServoClosedLoop, ABlockThatLooksNothingLikeTheDemosIsServoedToByItsShapeInDepth) {
+  // Every live colour turned into another (red and blue swapped, then inverted: a new light, a new
+  // paint and a new table at once): the grey image has little left of the demo's, the depth
+  // all of it. The servo converges on the match in depth: on this block's few steps in depth
+  // it is less precise in yaw than a print (1 degree here).
+  world_.T_base_tcp = gripperDown(0.015, -0.01, 0.29, 0.2 + 8 * kDeg);
+  KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_);
+  const cv::Mat mask_before = servo.target().mask.clone();
+  ServoStep s;
+  int by_geometry = 0;
+  for (int i = 0; i < 40 && s.status != ServoStatus::Converged && s.status != ServoStatus::Failed; ++i) {
+    Observation live = world_.observe();
+    cv::Mat swapped, inverted;
+    cv::cvtColor(live.rgb, swapped, cv::COLOR_RGB2BGR);
+    cv::bitwise_not(swapped, inverted);
+    live.rgb = inverted;
+    s = servo.step(live);
+    by_geometry += s.by_geometry ? 1 : 0;
+    if (s.T_base_tcp_goal) world_.T_base_tcp = *s.T_base_tcp_goal;
+  }
+  ASSERT_EQ(s.status, ServoStatus::Converged) << s.reason;
+  EXPECT_TRUE(s.by_geometry);
+  EXPECT_GT(by_geometry, 0);
+  EXPECT_LT(translationError_m(world_.T_base_tcp, demo_pose_), 2e-3);
+  EXPECT_LT(rotationError_rad(world_.T_base_tcp, demo_pose_), 1.5 * kDeg);
+  EXPECT_EQ(cv::countNonZero(servo.target().mask != mask_before), 0) << "the match changed the keyframe's mask";
+}
+
 TEST_F(ServoClosedLoop, UnrelatedLiveImageGivesFitFailuresThenFailure) {
   world_.T_base_tcp = demo_pose_;
   Observation live = world_.observe();
   cv::RNG rng(7);
-  rng.fill(live.rgb, cv::RNG::UNIFORM, 0, 256);  // no structure: flow is noise
+  rng.fill(live.rgb, cv::RNG::UNIFORM, 0, 256);  // no structure: flow is noise, on grey and on depth
+  rng.fill(live.depth_m, cv::RNG::UNIFORM, 0.2, 0.4);
   ServoParams params;
   params.max_consecutive_fit_failures = 3;
   KeyframeServo servo(DemoKeyframe::fromDemo(demo_, 0), 0.25, *flow_, params);

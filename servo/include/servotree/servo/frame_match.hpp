@@ -132,4 +132,10 @@ FrameMatch matchFrame(const DemoKeyframe& demo, const Observation& live, Optical
 FrameMatch matchFrameFrom(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow, const ObjectLocation& start,
                           const MatchParams& params = {});
 
+// matchFrame with the flow on the shape of the scene instead of its appearance (geometryImage
+// of the demo's and the live depth): the object's outline and steps in depth, whatever the
+// light, colour or print. params' locating and lost test (which compare colours) are not used.
+FrameMatch matchFrameByGeometry(const DemoKeyframe& demo, const Observation& live, OpticalFlow& flow,
+                                const MatchParams& params = {});
+
 }  // namespace servotree::servo

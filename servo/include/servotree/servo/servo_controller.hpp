@@ -22,6 +22,8 @@ struct ServoParams {
   MatchParams match;            // match.ransac.dof = XyzYaw: gripper-down mode (x, y, z, yaw)
   LossWeights loss;
   double gain = 1.0;            // fraction of the fitted correction commanded per step
+  double reversal_gain_factor = 0.5;  // the gain shrinks by this each time the correction reverses
+  double min_gain_share = 0.25;       // down to this share of `gain`
   double max_step_m = 0.02;     // largest TCP translation per step
   double max_step_rad = 0.175;  // largest TCP rotation per step (10 degrees)
   // A fit is poor (a failed step, never "converged") below this inlier ratio, above this mean
@@ -57,6 +59,17 @@ struct ServoParams {
   // the fit is poor all the same (a print the flow cannot follow from afar), the arm takes a
   // cautious step by the footprints alone: the demo's TCP pose moved with its object onto the
   // target, never convergence.
+  // Match the shape of the scene in depth as well (matchFrameByGeometry), and take that fit
+  // when it is good by its geometry alone (and lands on target_object, when there is one) while
+  // the grey image's is not, or differs from it by more than geometry_agreement_m /
+  // geometry_agreement_rad. Another light turns a block's shading and moves the hand's shadow
+  // over it, a new colour or print changes the grey image: the flow on it then follows
+  // neither, or converges a few millimetres off, while the shape in depth is the demo's. Where
+  // both agree the grey image's fit is kept: on a print it is the more precise (0.01 mm against
+  // 0.04 mm above a block, servo-check). false: the grey image only.
+  bool match_geometry = true;
+  double geometry_agreement_m = 0.002;
+  double geometry_agreement_rad = 0.026;  // 1.5 degrees
   std::optional<Footprint> target_object;
   double target_max_offset_m = 0.01;
   double target_min_similarity = 0.05;  // the target is known: any likeness places it
@@ -91,6 +104,7 @@ struct ServoStep {
   double threshold = 0.0;       // threshold in force this step
   int step = 0;                 // 1 for the first step towards this keyframe
   std::string reason;           // why FitFailed / Failed
+  bool by_geometry = false;     // the fit came from the match on depth (ServoParams::match_geometry)
   FrameMatch match;             // flow, correspondences and fit, for diagnostics
 };
 
@@ -115,6 +129,15 @@ class KeyframeServo {
   double threshold_;
   OpticalFlow* flow_;
   ServoParams params_;
+  // The problem with `match` as a servo fit ("" when good); `cautious`: poor by its inlier ratio
+  // or residual alone, good for a cautious step. `appearance`: the match was made on the grey
+  // image, so its appearance may be tested (never on the target the selection found).
+  std::string judge(const Observation& live, const FrameMatch& match, bool on_target, bool appearance,
+                    bool& cautious) const;
+  // Whether two fits differ by no more than geometry_agreement_m / _rad.
+  bool fitsAgree(const FrameMatch& a, const FrameMatch& b) const;
+  // Whether the match's fit puts the demo's object within target_max_offset_m of params_.target_object.
+  bool fitOnTarget(const Observation& live, const FrameMatch& match);
   // The match started on params_.target_object when the plain one strayed from it; whether the
   // match (either) puts the demo's object on the target.
   bool keepToTarget(const Observation& live, FrameMatch& match);
@@ -130,7 +153,9 @@ class KeyframeServo {
   int steps_ = 0;
   int consecutive_fit_failures_ = 0;
   std::optional<std::optional<Footprint>> keyframe_footprint_;  // demoFootprint(target_), once computed
-  double last_turn_rad_ = 0.0;  // the footprint turn used last (locateByShape's preferred turn)
+  double last_turn_rad_ = 0.0;
+  std::optional<Eigen::Isometry3d> last_correction_;  // of the last step that moved on a good fit
+  double damping_ = 1.0;  // share of params_.gain in force (shrunk by reversals)  // the footprint turn used last (locateByShape's preferred turn)
   std::optional<ServoStatus> finished_;
   std::string finished_reason_;
 };
