@@ -70,10 +70,11 @@ bool KeyframeServo::fitOnTarget(const Observation& live, const FrameMatch& match
   return (there.head<2>() - params_.target_object->centre_base.head<2>()).norm() <= params_.target_max_offset_m;
 }
 
-bool KeyframeServo::fitsAgree(const FrameMatch& a, const FrameMatch& b) const {
-  const Eigen::Isometry3d d = a.fit.fit->T_dst_src.inverse() * b.fit.fit->T_dst_src;
-  return d.translation().norm() <= params_.geometry_agreement_m &&
-         Eigen::AngleAxisd(d.linear()).angle() <= params_.geometry_agreement_rad;
+bool KeyframeServo::shapeCorrects(const FrameMatch& grey, const FrameMatch& shape) const {
+  const Eigen::Isometry3d d = grey.fit.fit->T_dst_src.inverse() * shape.fit.fit->T_dst_src;
+  const double apart_m = d.translation().norm();
+  return Eigen::AngleAxisd(d.linear()).angle() <= params_.geometry_agreement_rad &&
+         apart_m > params_.geometry_agreement_m && apart_m <= params_.geometry_max_correction_m;
 }
 
 bool KeyframeServo::keepToTarget(const Observation& live, FrameMatch& match) {
@@ -176,7 +177,7 @@ ServoStep KeyframeServo::step(const Observation& live) {
     const bool shape_good = (!params_.target_object || fitOnTarget(live, by_shape)) &&
                             judge(live, by_shape, false, false, shape_cautious).empty() && !shape_cautious;
     const bool grey_good = problem.empty() && !cautious;
-    if (shape_good && (!grey_good || !fitsAgree(out.match, by_shape))) {
+    if (shape_good && (!grey_good || shapeCorrects(out.match, by_shape))) {
       out.match = std::move(by_shape);
       out.by_geometry = true;
       problem.clear();

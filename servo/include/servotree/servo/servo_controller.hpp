@@ -61,15 +61,19 @@ struct ServoParams {
   // target, never convergence.
   // Match the shape of the scene in depth as well (matchFrameByGeometry), and take that fit
   // when it is good by its geometry alone (and lands on target_object, when there is one) while
-  // the grey image's is not, or differs from it by more than geometry_agreement_m /
-  // geometry_agreement_rad. Another light turns a block's shading and moves the hand's shadow
-  // over it, a new colour or print changes the grey image: the flow on it then follows
-  // neither, or converges a few millimetres off, while the shape in depth is the demo's. Where
-  // both agree the grey image's fit is kept: on a print it is the more precise (0.01 mm against
-  // 0.04 mm above a block, servo-check). false: the grey image only.
+  // the grey image's is not; or when the two agree on the turn (within geometry_agreement_rad)
+  // but not on the place: apart by more than geometry_agreement_m and at most
+  // geometry_max_correction_m. Another light turns a block's shading and moves the hand's
+  // shadow over it, a new colour or print changes the grey image: the flow on it then follows
+  // neither, or swings a few millimetres about the keyframe, while the shape in depth is the
+  // demo's. Otherwise the grey image's fit is kept: on a print it is the more precise (0.01 mm
+  // against 0.04 mm above a block, servo-check), it alone sees a disc's turn, and where the two
+  // differ by centimetres the shape has found another outline like the demo's. false: the
+  // grey image only.
   bool match_geometry = true;
   double geometry_agreement_m = 0.002;
   double geometry_agreement_rad = 0.026;  // 1.5 degrees
+  double geometry_max_correction_m = 0.01;
   std::optional<Footprint> target_object;
   double target_max_offset_m = 0.01;
   double target_min_similarity = 0.05;  // the target is known: any likeness places it
@@ -134,8 +138,9 @@ class KeyframeServo {
   // image, so its appearance may be tested (never on the target the selection found).
   std::string judge(const Observation& live, const FrameMatch& match, bool on_target, bool appearance,
                     bool& cautious) const;
-  // Whether two fits differ by no more than geometry_agreement_m / _rad.
-  bool fitsAgree(const FrameMatch& a, const FrameMatch& b) const;
+  // Whether the shape's fit corrects the grey image's place (ServoParams::geometry_agreement_*,
+  // geometry_max_correction_m).
+  bool shapeCorrects(const FrameMatch& grey, const FrameMatch& shape) const;
   // Whether the match's fit puts the demo's object within target_max_offset_m of params_.target_object.
   bool fitOnTarget(const Observation& live, const FrameMatch& match);
   // The match started on params_.target_object when the plain one strayed from it; whether the
