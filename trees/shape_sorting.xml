@@ -5,10 +5,15 @@
   entry `distance`: robust by default, reprojection, point_quality, colour_quality, learned, random),
   servo its grasp part, grasp, servo its insert part, release, and go back to the home pose;
   repeat while the wrist depth shows a block-sized object on the table (ObjectsOnTable).
+  A step that fails (a servo that gives up, a goal the arm refuses, a block that slips out of
+  the fingers) is tried again up to `attempts` times in all (default 3): Recover opens the
+  fingers, lifts clear and goes back to the observation pose, and the step starts again from a
+  fresh selection that leaves out every demonstration that already failed in this step.
   Run it on the simulated Panda (the default demonstration pool is recorded once):
     servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000
     servotree run trees/shape_sorting.xml --sim shape_sorting --seed 1000 --set distance=point_quality
-  One step is the SubTree SortOneBlock: change it to change what a step does.
+  One step is the SubTree SortOneBlock, tried again by SortOneBlockReselecting: change them to
+  change what a step does.
 -->
 <root BTCPP_format="4" main_tree_to_execute="ShapeSorting">
 
@@ -23,7 +28,7 @@
             <ObjectsOnTable name="a_block_is_left"/>
             <Script code="steps += 1"/>
             <Fallback>
-              <SubTree ID="SortOneBlock" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
+              <SubTree ID="SortOneBlockReselecting" distance="{distance}" weights="{weights}" sorted="{sorted}"/>
               <Script name="note_the_failure" code="step_failed := true"/>
             </Fallback>
             <ScriptCondition name="step_succeeded" code="!step_failed"/>
@@ -34,9 +39,30 @@
     </Sequence>
   </BehaviorTree>
 
+  <BehaviorTree ID="SortOneBlockReselecting">
+    <Sequence>
+      <Script code="failed_demos := ''"/>
+      <RetryUntilSuccessful num_attempts="{attempts}">
+        <Fallback>
+          <Sequence name="one_attempt">
+            <Script name="nothing_selected_yet" code="demo := ''"/>
+            <SubTree ID="SortOneBlock" distance="{distance}" weights="{weights}" sorted="{sorted}"
+                     exclude="{failed_demos}" demo="{demo}"/>
+          </Sequence>
+          <Sequence name="recover_then_select_again">
+            <Script name="leave_out_the_failed_demo" code="failed_demos := failed_demos .. demo .. ';'"/>
+            <Recover demo="{recovered_demo}" object="{recovered_object}" score="{recovered_score}"/>
+            <AlwaysFailure/>
+          </Sequence>
+        </Fallback>
+      </RetryUntilSuccessful>
+    </Sequence>
+  </BehaviorTree>
+
   <BehaviorTree ID="SortOneBlock">
     <Sequence>
-      <SelectDemo distance="{distance}" weights="{weights}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
+      <SelectDemo distance="{distance}" weights="{weights}" part="grasp" exclude="{exclude}"
+                  demo="{demo}" object="{object}" score="{score}"/>
       <ServoToFrame name="servo_grasp" demo="{demo}" part="grasp"/>
       <Grasp/>
       <Insert demo="{demo}"/>
@@ -46,9 +72,17 @@
   </BehaviorTree>
 
   <TreeNodesModel>
+    <SubTree ID="SortOneBlockReselecting">
+      <input_port name="distance" default="robust">selection distance of SelectDemo</input_port>
+      <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
+      <input_port name="attempts" default="3">attempts of one step, the first included</input_port>
+      <inout_port name="sorted">blocks sorted so far</inout_port>
+    </SubTree>
     <SubTree ID="SortOneBlock">
       <input_port name="distance" default="robust">selection distance of SelectDemo</input_port>
       <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
+      <input_port name="exclude" default="">';'-separated demos SelectDemo leaves out</input_port>
+      <output_port name="demo">the selected demonstration</output_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>
   </TreeNodesModel>

@@ -1,13 +1,13 @@
 <?xml version="1.0"?>
 <!--
-  The paper's recovery baseline: as shape_sorting_recovery.xml, but after a failed step the
+  The paper's recovery baseline: as the shipped shape_sorting.xml, but after a failed step the
   robot recovers and then retracks the demonstration it was following, from its start, instead
   of selecting again. When the block dropped somewhere else than where it was picked, that
   demonstration no longer fits, which is what conditional re-selection fixes.
   Run it:  servotree run trees/shape_sorting_retrack.xml --sim shape_sorting --seed 1000 --fault drop:p=0.25
 -->
 <root BTCPP_format="4" main_tree_to_execute="ShapeSortingRetrack">
-  <include path="shape_sorting_recovery.xml"/>
+  <include path="shape_sorting.xml"/>
 
   <BehaviorTree ID="ShapeSortingRetrack">
     <Sequence>

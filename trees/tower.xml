@@ -23,7 +23,7 @@
   120 towers; the failure a stack no demo matched at the home pose (docs/tower.md).
 -->
 <root BTCPP_format="4" main_tree_to_execute="Tower">
-  <include path="shape_sorting_recovery.xml"/>
+  <include path="shape_sorting.xml"/>
 
   <BehaviorTree ID="Tower">
     <Sequence>

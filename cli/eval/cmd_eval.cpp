@@ -8,9 +8,11 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "servotree/eval/config_options.hpp"
+#include "servotree/eval/demo_origins.hpp"
 #include "eval_printing.hpp"
 #include "servotree/eval/results_folder.hpp"
 #include "servotree/eval/runner.hpp"
+#include "servotree/servo/demo.hpp"
 #include "servotree/sim_servo/episode.hpp"
 #include "tree_loading.hpp"
 
@@ -19,6 +21,19 @@ namespace {
 
 namespace fs = std::filesystem;
 using eval::EvalConfig;
+
+// Each demo of the pool folder and the scene seed it was recorded in (its manifest only; the
+// images are not read). A damaged manifest throws servo::DemoFormatError naming it.
+std::vector<eval::DemoOrigin> poolOrigins(const fs::path& pool) {
+  std::vector<eval::DemoOrigin> origins;
+  for (const fs::directory_entry& entry : fs::directory_iterator(pool)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.empty() || name[0] == '.') continue;
+    const servo::Demonstration demo = servo::loadDemonstrationManifest(entry.path());
+    origins.push_back({demo.name.empty() ? name : demo.name, demo.scene_seed});
+  }
+  return origins;
+}
 
 int runEval(const std::vector<std::string>& raw_args) {
   EvalConfig config;
@@ -46,12 +61,28 @@ int runEval(const std::vector<std::string>& raw_args) {
                   "a variation of every live scene, strength 0..1 (docs/robustness.md); repeatable");
   parser.flag("--features", &config.features, "also write training.csv: the followed candidate's distances and the step's success");
   parser.option("--jobs", &texts.jobs, "N", "worker processes, also -j N (default 1; results do not depend on it)");
+  bool allow_demo_scenes = false;
+  parser.flag("--allow-demo-scenes", &allow_demo_scenes,
+              "run even when demos of the pool come from evaluated scenes (refused otherwise; the summary says so)");
+  std::string time_limit_text = "1800";
+  parser.option("--episode-time-limit", &time_limit_text, "S",
+                "wall seconds after which a running episode is stopped and counted as a failure (default 1800; 0: none)");
   parser.option("--shard", &texts.shard, "I/N", "run the I-th of N shards of the episodes (merge them with eval merge)");
   if (auto exit_code = parser.parseOrExit(withJobsSpelledOut(raw_args), "servotree eval")) return *exit_code;
 
   int jobs = 1;
   std::string error;
   if (!eval::readOptions(texts, config, jobs, error)) return invalidEvalInput(error);
+  long time_limit_s = 0;
+  if (!parseLong(time_limit_text, time_limit_s) || time_limit_s < 0)
+    return invalidEvalInput("--episode-time-limit '" + time_limit_text + "': a whole number of seconds >= 0");
+  try {
+    const std::vector<std::string> clashes = eval::demosFromEvaluatedScenes(poolOrigins(config.demos), config.seeds);
+    if (!clashes.empty() && !allow_demo_scenes) return invalidEvalInput(eval::evaluatedSceneRefusal(clashes));
+    config.demos_from_evaluated_scenes = clashes;
+  } catch (const std::exception& e) {
+    return invalidEvalInput("--demos " + config.demos + ": " + e.what());
+  }
   try {
     sim_servo::checkEpisodeSettings(config.scene, config.depth_noise, config.colour_balance, config.vary);
   } catch (const std::exception& e) {
@@ -74,7 +105,7 @@ int runEval(const std::vector<std::string>& raw_args) {
   } catch (const std::exception& e) {
     return invalidEvalInput(e.what());
   }
-  const int status = eval::runEpisodes(config, {dir, fs::read_symlink("/proc/self/exe"), jobs});
+  const int status = eval::runEpisodes(config, {dir, fs::read_symlink("/proc/self/exe"), jobs, double(time_limit_s)});
   const int reported = printReport(dir, config);
   return status != 0 ? status : reported;
 }

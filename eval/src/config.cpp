@@ -25,6 +25,7 @@ nlohmann::json EvalConfig::toJson() const {
           {"scene", scene},               {"seeds", seeds},     {"demos", demos},       {"sets", sets},
           {"variants", variants_json},    {"fault", fault},     {"flow", flow}, {"features", features},
           {"depth_noise", depth_noise},   {"vary", vary},       {"colour_balance", colour_balance},
+          {"demos_from_evaluated_scenes", demos_from_evaluated_scenes},
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
@@ -70,6 +71,7 @@ EvalConfig EvalConfig::fromJson(const nlohmann::json& j) {
     c.depth_noise = field<std::string>(j, "depth_noise", "off");
     c.colour_balance = field<std::string>(j, "colour_balance", "off");
     c.vary = field<std::vector<std::string>>(j, "vary", {});
+    c.demos_from_evaluated_scenes = field<std::vector<std::string>>(j, "demos_from_evaluated_scenes", {});
     const nlohmann::json shard = field<nlohmann::json>(j, "shard");
     c.shard = {field<int>(shard, "index"), field<int>(shard, "count")};
     return c;

@@ -26,6 +26,20 @@ void writeEpisode(const fs::path& dir, const std::string& variant, std::uint64_t
   util::writeFileAtomically(episodeFile(dir, variant, seed), record.dump(1) + "\n");
 }
 
+nlohmann::json unfinishedEpisode(std::uint64_t seed, const std::string& variant, const std::string& why,
+                                 int exit_status, double wall_s) {
+  return {{"seed", seed},
+          {"variant", variant},
+          {"exit_status", exit_status},
+          {"wall_s", wall_s},
+          {"result", {{"unfinished", why}, {"steps", nlohmann::json::array()}, {"inserted", 0},
+                      {"blocks", nlohmann::json::array()}, {"tree_status", "UNFINISHED"}}}};
+}
+
+bool isUnfinished(const nlohmann::json& record) {
+  return record.contains("result") && record["result"].contains("unfinished");
+}
+
 std::vector<nlohmann::json> finishedEpisodes(const fs::path& dir, const EvalConfig& config, std::size_t& missing) {
   std::vector<nlohmann::json> episodes;
   missing = 0;

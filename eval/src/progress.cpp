@@ -15,7 +15,7 @@ void Progress::add(int variant, const nlohmann::json& result) {
   ++count_[variant];
   const nlohmann::json& steps = result["steps"];
   first_[variant] += !steps.empty() && steps[0].value("verdict", "") == "inserted";
-  all_[variant] += result.value("inserted", -1) == int(result["blocks"].size());
+  all_[variant] += !result.contains("unfinished") && result.value("inserted", -1) == int(result["blocks"].size());
 }
 
 void Progress::kept(int variant, const nlohmann::json& result) {

@@ -8,7 +8,7 @@ std::string causeOf(const nlohmann::json& r) {
   if (verdict == "inserted") return "";
   if (verdict == "out_of_time") return "out_of_time";
   if (!in_hand.empty() && !selected.empty() && in_hand != selected) return "wrong_block";
-  if (verdict == "wrong_hole") return "insertion_missed";
+  if (verdict == "wrong_hole" || verdict == "jammed") return "insertion_missed";
   if (verdict == "dropped") {
     if (reason.find("dropped while carrying") != std::string::npos)
       return r["faults_fired"].get<int>() > 0 ? "forced_drop" : "grasp_slipped";

@@ -90,6 +90,7 @@ int runEpisodes(const EvalConfig& config, const RunOptions& options) {
   int status = 0;
   util::ChildPoolOptions pool;
   pool.parallel = options.jobs;
+  pool.time_limit = std::chrono::milliseconds(long(options.episode_time_limit_s * 1000.0));
   util::runInChildProcesses(
       todo.size(), pool,
       [&](std::size_t task, int) {
@@ -130,9 +131,17 @@ int runEpisodes(const EvalConfig& config, const RunOptions& options) {
           status = 2;
           return false;
         }
-        std::cerr << "eval: episode seed " << seed << " variant " << name(task) << " failed ("
-                  << (end.signal != 0 ? "signal " + std::to_string(end.signal) : "exit " + std::to_string(code))
-                  << "; log " << log.string() << "); a rerun tries it again:\n" << lastLines(log, 6);
+        // A crash, a hang or a result that cannot be read is the episode's failure, not a gap
+        // in the figures: recorded, so that the rates count it.
+        const std::string why = end.timed_out ? "ran past the episode time limit of " +
+                                                    std::to_string(long(options.episode_time_limit_s)) + " s"
+                                : code == 0 || code == 1 ? "left no readable result (" + end.describe() + ")"
+                                                         : end.describe();
+        writeEpisode(options.dir, name(task), seed, unfinishedEpisode(seed, name(task), why, code, end.wallSeconds()));
+        fs::remove(result_file);
+        progress.ran(variant, readEpisode(options.dir, name(task), seed)["result"]);
+        std::cerr << "eval: episode seed " << seed << " variant " << name(task) << " did not finish (" << why
+                  << "; log " << log.string() << "): counted as a failure\n" << lastLines(log, 6);
         if (status == 0) status = 1;
         return true;
       });

@@ -1,10 +1,12 @@
 #include "servotree/eval/summary.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
 
+#include "servotree/eval/episode_record.hpp"
 #include "servotree/eval/rows.hpp"
 #include "servotree/eval/statistics.hpp"
 
@@ -32,6 +34,17 @@ nlohmann::json meanTimeSplit(const std::vector<nlohmann::json>& episodes) {
   return mean;
 }
 
+// The median of the episodes' wall times (the middle one, or the mean of the middle two); 0
+// without episodes. The retries of a tree show in it without the pull of a few long episodes.
+double medianWallSeconds(const std::vector<nlohmann::json>& episodes) {
+  std::vector<double> walls;
+  for (const nlohmann::json& e : episodes) walls.push_back(e.value("wall_s", 0.0));
+  if (walls.empty()) return 0.0;
+  std::sort(walls.begin(), walls.end());
+  const std::size_t mid = walls.size() / 2;
+  return walls.size() % 2 ? walls[mid] : (walls[mid - 1] + walls[mid]) / 2.0;
+}
+
 }  // namespace
 
 nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::json>& rows,
@@ -43,6 +56,14 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
   for (const Variant& variant : config.variants) {
     std::map<std::uint64_t, bool> all_inserted;  // per episode (seed)
     std::map<std::uint64_t, std::pair<long, long>> blocks;  // per episode: inserted, in the scene
+    // Every episode of the variant counts, those with no step row (unfinished ones, a tree that
+    // ended before its first step) as failures.
+    long n = 0, unfinished = 0;
+    for (const nlohmann::json& e : episodes) {
+      if (e["variant"] != variant.name) continue;
+      ++n;
+      unfinished += isUnfinished(e);
+    }
     long first = 0, steps = 0;
     std::map<std::string, long> verdicts, causes;
     for (const std::string& v : kVerdicts) verdicts[v] = 0;
@@ -70,7 +91,6 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
     }
     long all = 0;
     for (const auto& [seed, ok] : all_inserted) all += ok;
-    const long n = long(all_inserted.size());
     long blocks_in = 0, blocks_all = 0;
     for (const auto& [seed, b] : blocks) {
       blocks_in += b.first;
@@ -85,6 +105,7 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
     variants.push_back({{"name", variant.name},
                         {"sets", variant.sets},
                         {"episodes", n},
+                        {"unfinished", unfinished},
                         {"first_block", rate(first, n)},
                         {"all_blocks", rate(all, n)},
                         {"blocks_inserted", per_block},
@@ -96,8 +117,11 @@ nlohmann::json summarise(const EvalConfig& config, const std::vector<nlohmann::j
   }
   return {{"variants", variants},
           {"episodes", episodes.size()},
+          {"protocol", {{"demos_from_evaluated_scenes", config.demos_from_evaluated_scenes},
+                        {"honest", config.demos_from_evaluated_scenes.empty()}}},
           {"timing", {{"episode_wall_s_total", wall_total},
                       {"episode_wall_s_mean", episodes.empty() ? 0.0 : wall_total / double(episodes.size())},
+                      {"episode_wall_s_median", medianWallSeconds(episodes)},
                       {"episode_split_s_mean", meanTimeSplit(episodes)},
                       {"select_wall_s_mean", select_means}}}};
 }

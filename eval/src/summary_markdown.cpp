@@ -36,8 +36,12 @@ std::string summaryMarkdown(const EvalConfig& config, const nlohmann::json& summ
   md << "# Evaluation summary\n\n"
      << "Tree `" << std::filesystem::path(config.tree).filename().string() << "`, scene `" << config.scene << "`, "
      << config.seeds.size() << " seeds (" << config.seeds.front() << "-" << config.seeds.back() << "), pool `"
-     << config.demos << "`" << (config.fault.empty() ? "" : ", fault `" + config.fault + "`") << ".\n\n"
-     << "| variant | episodes | first block | 95 % interval | all blocks | 95 % interval |\n"
+     << config.demos << "`" << (config.fault.empty() ? "" : ", fault `" + config.fault + "`") << ".\n\n";
+  if (!config.demos_from_evaluated_scenes.empty())
+    md << "**Not an honest figure:** " << config.demos_from_evaluated_scenes.size()
+       << " demo(s) of the pool come from scenes scored here (run with --allow-demo-scenes; config.json lists "
+          "them).\n\n";
+  md << "| variant | episodes | first block | 95 % interval | all blocks | 95 % interval |\n"
      << "|---|---|---|---|---|---|\n";
   for (const nlohmann::json& v : summary["variants"]) {
     const nlohmann::json &f = v["first_block"], &a = v["all_blocks"];
@@ -46,6 +50,11 @@ std::string summaryMarkdown(const EvalConfig& config, const nlohmann::json& summ
        << percent(f["wilson95_high"]) << " | " << a["successes"] << "/" << a["episodes"] << " (" << percent(a["rate"])
        << ") | " << percent(a["wilson95_low"]) << " - " << percent(a["wilson95_high"]) << " |\n";
   }
+  for (const nlohmann::json& v : summary["variants"])
+    if (v.value("unfinished", 0L) > 0)
+      md << "\n" << v["name"].get<std::string>() << ": " << v["unfinished"]
+         << " episode(s) did not finish (a crash, no readable result or the time limit; each counted as a failure, "
+            "its log under logs/).\n";
   md << "\nBlocks inserted at the end of the episodes, out of all blocks (the paper's \"all objects\" rate):\n\n"
      << "| variant | blocks inserted | 95 % interval |\n|---|---|---|\n";
   for (const nlohmann::json& v : summary["variants"]) {
@@ -86,7 +95,8 @@ std::string summaryMarkdown(const EvalConfig& config, const nlohmann::json& summ
   for (const auto& [variant, seconds] : t["select_wall_s_mean"].items())
     md << " " << variant << " " << fixed(seconds, 3) << " s;";
   md << "\n";
-  md << "\nWall time: " << fixed(t["episode_wall_s_mean"], 1) << " s per episode on average, "
+  md << "\nWall time: " << fixed(t["episode_wall_s_mean"], 1) << " s per episode on average (median "
+     << fixed(t.value("episode_wall_s_median", 0.0), 1) << " s), "
      << fixed(t["episode_wall_s_total"].get<double>() / 60.0, 1) << " min of episodes in all.\n";
   const nlohmann::json& split = t["episode_split_s_mean"];
   if (split["episodes"].get<long>() > 0) {

@@ -71,6 +71,7 @@ JsonObject rankingJson(const servo::Ranking& ranking, const servo::DemoSet& pool
     JsonObject o;
     o.add("name", c.name).add("object", pool[c.index].demo.target_object).add("score", c.score);
     if (!c.note.empty()) o.add("note", c.note);
+    if (c.left_out) o.add("left_out", true);
     candidates += (k ? "," : "") + o.str();
   }
   candidates += "]";

@@ -25,6 +25,9 @@ bt::PortsList SelectDemo::providedPorts() {
   ports.insert(bt::InputPort<bool>("check_mounting", true,
                                    "FAILURE when the fingers in the wrist view are not where the pool's demonstrations "
                                    "saw them (the camera moved on the hand; servo/camera_mounting.hpp)"));
+  ports.insert(bt::InputPort<std::string>(
+      "exclude", "", "';'-separated demo names ranked but not chosen (those that already failed in this step); "
+                     "names not in the pool are ignored"));
   ports.insert(reasonPort());
   return ports;
 }
@@ -62,6 +65,8 @@ bt::NodeStatus SelectDemo::tick() {
   } catch (const std::exception& e) {
     invalid(e.what());
   }
+  const std::vector<std::string> excluded = splitList(input<std::string>("exclude"));
+  ranking.leaveOut(excluded);
 
   const std::string distance = servo::toString(ranker_.distance());
   JsonObject json = rankingJson(ranking, ctx.pool, ranker_.distance(), ranker_.part());
@@ -69,11 +74,14 @@ bt::NodeStatus SelectDemo::tick() {
   // What choosing cost (the view and the ranking), for the evaluation's pool-size experiment.
   json.add("selection_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!ranking.best) {
-    emitStep("select", "no candidate has a finite " + distance + " score", json);
+    const std::string what = "no candidate" + std::string(excluded.empty() ? "" : " left in") + " has a finite " +
+                             distance + " score";
+    emitStep("select", what, json);
     std::string why;
     for (const servo::CandidateScore& c : ranking.candidates)
-      why += (why.empty() ? "" : "; ") + c.name + (c.note.empty() ? "" : ": " + c.note);
-    return fail("no candidate has a finite " + distance + " score (" + why + ")");
+      why += (why.empty() ? "" : "; ") + c.name +
+             (c.left_out ? ": left out" : c.note.empty() ? "" : ": " + c.note);
+    return fail(what + " (" + why + ")");
   }
   const servo::CandidateScore& best = ranking.candidates[*ranking.best];
   if (best.score > max_score) {

@@ -45,8 +45,27 @@ Eigen::Vector3d learnedInputs(const DistanceValue& pq, const DistanceValue& cq, 
 std::vector<std::size_t> Ranking::order() const {
   std::vector<std::size_t> idx(candidates.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return candidates[a].score < candidates[b].score; });
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    if (candidates[a].left_out != candidates[b].left_out) return candidates[b].left_out;
+    return candidates[a].score < candidates[b].score;
+  });
   return idx;
+}
+
+void Ranking::leaveOut(const std::vector<std::string>& names) {
+  for (CandidateScore& c : candidates)
+    if (std::find(names.begin(), names.end(), c.name) != names.end()) c.left_out = true;
+  chooseBest();
+}
+
+void Ranking::chooseBest() {
+  best.reset();
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const double score = candidates[k].score;
+    if (!candidates[k].left_out && score < std::numeric_limits<double>::infinity() &&
+        (!best || score < candidates[*best].score))
+      best = k;
+  }
 }
 
 namespace {
@@ -258,11 +277,7 @@ Ranking rankDemonstrations(const Observation& live, const DemoSet& demos, Optica
   Ranking ranking = rankWith(plain, all_lost);
   if (all_lost && params.match.locate_when_lost && params.distance != DistanceKind::Random)
     ranking = rankWith(params.match, all_lost);
-  for (std::size_t k = 0; k < ranking.candidates.size(); ++k) {
-    const double score = ranking.candidates[k].score;
-    if (score < std::numeric_limits<double>::infinity() && (!ranking.best || score < ranking.candidates[*ranking.best].score))
-      ranking.best = k;
-  }
+  ranking.chooseBest();
   return ranking;
 }
 

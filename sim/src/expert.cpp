@@ -275,15 +275,18 @@ EpisodeResult judgeBlock(const World& world, int block) {
   r.fell_off_table = s.fell_off_table;
   r.sim_time_s = world.time();
   if (!r.success)
-    r.failure = s.inside_box ? "block went in through the wrong hole '" + s.hole_passed + "'"
-                             : (s.fell_off_table ? "block fell off the table" : "block is not in the box");
+    r.failure = s.own_hole_passed ? std::string("block went in through its own hole but ") +
+                                        (!s.wholly_inside ? "sticks up above the lid's underside" : "is still moving")
+                : s.inside_box    ? "block went in through the wrong hole '" + s.hole_passed + "'"
+                                  : (s.fell_off_table ? "block fell off the table" : "block is not in the box");
   return r;
 }
 
 EpisodeResult Expert::run() {
   while (!finished()) step();
-  // Let the released block come to rest before judging.
-  for (int i = 0; i < 20; ++i) robot_.advance();
+  // Let the released block come to rest before judging: a block that fell onto another one
+  // already in the box may rock for a while. At most 300 control periods.
+  for (int i = 0; i < 20 || (i < 300 && !robot_.world().blockStatus(block_).at_rest); ++i) robot_.advance();
   EpisodeResult r = judgeBlock(robot_.world(), block_);
   if (phase_ == ExpertPhase::kFailed) {
     r.success = false;

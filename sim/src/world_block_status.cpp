@@ -3,6 +3,34 @@
 #include "world_impl.hpp"
 
 namespace servotree::sim {
+namespace {
+
+constexpr double kRestSpeed_mps = 0.01;
+constexpr double kRestTurn_radps = 0.1;
+
+// The block's extent along the box's axes (box frame): the extreme points of its convex shape
+// in +-x, +-y, +-z, exact at any tilt (a bounding box of the rotated shape would grow with it).
+void extentInBox(const btRigidBody& body, const Eigen::Isometry3d& T_box_base, Eigen::Vector3d& low,
+                 Eigen::Vector3d& high) {
+  const Eigen::Isometry3d T_box_block = T_box_base * eig(body.getWorldTransform());
+  const auto* convex = dynamic_cast<const btConvexShape*>(body.getCollisionShape());
+  if (!convex) {  // every block is convex; a bounding box keeps the check conservative otherwise
+    btVector3 lo, hi;
+    body.getCollisionShape()->getAabb(bt(T_box_block), lo, hi);
+    low = eig(lo);
+    high = eig(hi);
+    return;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {-1.0, 1.0}) {
+      const Eigen::Vector3d dir_block = T_box_block.linear().transpose() * (sign * Eigen::Vector3d::Unit(axis));
+      const Eigen::Vector3d p = T_box_block * eig(convex->localGetSupportingVertex(bt(dir_block)));
+      (sign < 0 ? low : high)[axis] = p[axis];
+    }
+  }
+}
+
+}  // namespace
 
 void World::Impl::startBlockStatus() {
   status.resize(blocks.size());
@@ -23,14 +51,21 @@ void World::Impl::updateStatus() {
     }
     previous_z[i] = p.z();
     const double ix = b.outer_size_m.x() / 2 - b.wall_thickness_m, iy = b.outer_size_m.y() / 2 - b.wall_thickness_m;
-    s.inside_box = std::abs(p.x()) < ix && std::abs(p.y()) < iy && p.z() < b.outer_size_m.z() - b.lid_thickness_m;
-    s.inserted = s.inside_box && s.hole_passed == scene.blocks[i].hole;
+    const double underside = b.outer_size_m.z() - b.lid_thickness_m;
+    s.inside_box = std::abs(p.x()) < ix && std::abs(p.y()) < iy && p.z() < underside;
+    Eigen::Vector3d low, high;
+    extentInBox(*blocks[i], T_box_base, low, high);
+    s.wholly_inside = high.z() < underside && low.x() > -ix && high.x() < ix && low.y() > -iy && high.y() < iy;
+    s.at_rest = blocks[i]->getLinearVelocity().length() < kRestSpeed_mps &&
+                blocks[i]->getAngularVelocity().length() < kRestTurn_radps;
+    s.own_hole_passed = s.hole_passed == scene.blocks[i].hole;
+    s.inserted = s.wholly_inside && s.at_rest && s.own_hole_passed;
     const Eigen::Vector3d pb = eig(blocks[i]->getWorldTransform().getOrigin());
     const Eigen::Vector2d rel = pb.head<2>() - scene.table.center_m;
     const bool over_table = std::abs(rel.x()) < scene.table.size_m.x() / 2 && std::abs(rel.y()) < scene.table.size_m.y() / 2;
     s.fell_off_table = s.fell_off_table || pb.z() < -0.02 || (!over_table && pb.z() < 0.05);
     s.resting_on_table = !s.inside_box && over_table && std::abs(pb.z() - 0) < 0.06 &&
-                         blocks[i]->getLinearVelocity().length() < 0.01;
+                         blocks[i]->getLinearVelocity().length() < kRestSpeed_mps;
   }
 }
 

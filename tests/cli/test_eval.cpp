@@ -45,9 +45,11 @@ fs::path scratch(const std::string& name) {
 const std::string kTree = std::string(SERVOTREE_SOURCE_DIR) + "/tests/cli/eval/one_block.xml";
 const std::string kPool = EVAL_TEST_POOL;  // every block of scene 3, recorded by the fixture
 
+// Scene 3 is the pool's own: an episode there with its own demo selected is a known success, the
+// reference these tests check the figures against. Scoring it needs --allow-demo-scenes.
 std::string evalArgs(const fs::path& out, const std::string& seeds = "3-4") {
   return "eval --tree '" + kTree + "' --scene shape_sorting --seeds " + seeds + " --demos '" + kPool + "' --out '" +
-         out.string() + "' --variant rep:distance=reprojection --variant rnd:distance=random";
+         out.string() + "' --variant rep:distance=reprojection --variant rnd:distance=random --allow-demo-scenes";
 }
 
 
@@ -93,7 +95,7 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
                                "servo_steps", "failed_node", "reason", "verdict", "cause", "wall_s"})
       EXPECT_TRUE(row.contains(column)) << column << " in " << row.dump();
     EXPECT_EQ(row["candidates"].size(), 3u) << row.dump();  // the pool of scene 3: three demos
-    const std::set<std::string> verdicts = {"inserted", "wrong_hole", "dropped", "not_grasped", "out_of_time"};
+    const std::set<std::string> verdicts = {"inserted", "jammed", "wrong_hole", "dropped", "not_grasped", "out_of_time"};
     EXPECT_TRUE(verdicts.count(row["verdict"])) << row.dump();
     EXPECT_EQ(row["cause"] == "", row["verdict"] == "inserted") << row.dump();  // a cause for every failed step
     const std::string v = row["variant"];
@@ -123,6 +125,14 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
     EXPECT_GE(v["first_block"]["wilson95_high"].get<double>(), v["first_block"]["rate"].get<double>());
   }
   EXPECT_NE(readText(out / "summary.md").find("| rep | 2 |"), std::string::npos) << readText(out / "summary.md");
+  EXPECT_NE(readText(out / "summary.md").find("**Not an honest figure:** 3 demo(s) of the pool come from scenes scored"),
+            std::string::npos) << readText(out / "summary.md");
+  {
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json protocol = nlohmann::json::parse(in)["protocol"];
+    EXPECT_EQ(protocol["honest"], false);
+    EXPECT_EQ(protocol["demos_from_evaluated_scenes"].size(), 3u) << protocol.dump();
+  }
 
   // The time split: every episode's stages measured, none negative, and together its total.
   std::ifstream summary_file(out / "summary.json");
@@ -183,6 +193,18 @@ TEST(Eval, WritesRowsSummaryAndPlotsWhoseFiguresAreCountsOverTheRows) {
   EXPECT_EQ(readText(first_done), kept);
   EXPECT_EQ(rowsWithoutWallTime(resumed), rowsWithoutWallTime(out));
   EXPECT_EQ(variantsOf(resumed), variantsOf(out));
+}
+
+TEST(Eval, RefusesAPoolRecordedInAnEvaluatedScene) {
+  const fs::path out = scratch("protocol");
+  const CliRun r = cli("eval --tree '" + kTree + "' --scene shape_sorting --seeds 1-3 --demos '" + kPool + "' --out '" +
+                       out.string() + "'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("3 demo(s) of the pool come from scenes this evaluation scores: "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(seed 3)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--allow-demo-scenes"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "config.json"));  // nothing started
 }
 
 TEST(Eval, MergeRefusesShardsOfDifferentEvaluations) {

@@ -131,7 +131,7 @@ TEST(EvalSlurm, JobArrayOfShardsAndMergeJobGiveTheLocalResult) {
                  << readText(t / "slurmd.out") << readText(t / "slurmd.log");
 
   const std::string eval_args = "--tree '" + std::string(SERVOTREE_SOURCE_DIR) + "/tests/cli/eval/one_block.xml'"
-                                " --scene shape_sorting --seeds 3 --demos '" + std::string(EVAL_TEST_POOL) +
+                                " --scene shape_sorting --seeds 4 --demos '" + std::string(EVAL_TEST_POOL) +
                                 "' --variant rep:distance=reprojection --variant rnd:distance=random";
   const fs::path out = t / "cluster";
   const Shell submit = shell(env + "'" + std::string(SERVOTREE_SOURCE_DIR) + "/scripts/slurm/eval_array.sh' --shards 2 --out '" +

@@ -51,11 +51,11 @@ TEST(Report, WritesTheRowsSummaryAndPlots) {
   EXPECT_NE(md.find("| a | 3 | 2/3 (67 %) | 21 % - 94 % | 1/3 (33 %) | 6 % - 79 % |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| b | 2 | 1/2 (50 %) | 9 % - 91 % | 1/2 (50 %) | 9 % - 91 % |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| a | 7/9 (78 %) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| a | 9 | 7 | 0 | 1 | 1 | 0 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | 9 | 7 | 0 | 0 | 1 | 1 | 0 |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| b | 1 | 0 | 0 | 0 | 0 | 0 | 0 | 0 |\n"), std::string::npos) << md;  // wrong_block first
   EXPECT_NE(md.find("| a | 27 (n 3) | 17 (n 3) | 10 (n 3) |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| b | 16 (n 2) | 10 (n 1) | 6 (n 1) |\n"), std::string::npos) << md;
-  EXPECT_NE(md.find("Wall time: 60.0 s per episode on average, 5.0 min of episodes in all.\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("Wall time: 60.0 s per episode on average (median 60.0 s), 5.0 min of episodes in all.\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| 50.00 | 0.00 | 30.00 | 0.00 | 0.00 | 0.00 | 0.00 | 20.00 |\n"), std::string::npos) << md;
 
   EXPECT_EQ(linesOf(readText(dir / "plots" / "success.dat")).size(), 3u);

@@ -5,6 +5,8 @@
 #include "records.hpp"
 #include "servotree/eval/rows.hpp"
 #include "servotree/eval/statistics.hpp"
+#include "servotree/eval/demo_origins.hpp"
+#include "servotree/eval/episode_record.hpp"
 #include "servotree/eval/summary.hpp"
 
 namespace {
@@ -47,6 +49,7 @@ TEST(Rows, CausesFollowDocsEvalMd) {
   EXPECT_EQ(eval::causeOf(row(step(1, "out_of_time", "cube", "prism", 5, "ServoToFrame", "tick limit"))), "out_of_time");
   EXPECT_EQ(eval::causeOf(row(step(1, "dropped", "cube", "prism", 5))), "wrong_block");
   EXPECT_EQ(eval::causeOf(row(step(1, "wrong_hole", "cube", "cube", 5))), "insertion_missed");
+  EXPECT_EQ(eval::causeOf(row(step(1, "jammed", "cube", "cube", 5))), "insertion_missed");
   EXPECT_EQ(eval::causeOf(row(step(1, "dropped", "cube", "cube", 5, "Insert", "dropped while carrying"), 1)),
             "forced_drop");
   EXPECT_EQ(eval::causeOf(row(step(1, "dropped", "cube", "cube", 5, "Insert", "dropped while carrying"))),
@@ -79,7 +82,7 @@ TEST(Summary, FirstBlockAllBlocksAndBlocksInsertedAreCountsByHand) {
   EXPECT_EQ(a["blocks_inserted"]["blocks"], 9);
   EXPECT_FALSE(a["blocks_inserted"].contains("episodes"));
   EXPECT_EQ(a["steps"], 9);
-  EXPECT_EQ(a["verdicts"], nlohmann::json({{"inserted", 7}, {"wrong_hole", 0}, {"dropped", 1}, {"not_grasped", 1},
+  EXPECT_EQ(a["verdicts"], nlohmann::json({{"inserted", 7}, {"jammed", 0}, {"wrong_hole", 0}, {"dropped", 1}, {"not_grasped", 1},
                                            {"out_of_time", 0}}));
   EXPECT_EQ(a["causes"]["servo_failed"], 1);
   EXPECT_EQ(a["causes"]["grasp_slipped"], 1);
@@ -108,6 +111,43 @@ TEST(Summary, FirstBlockAllBlocksAndBlocksInsertedAreCountsByHand) {
   EXPECT_EQ(t["episode_split_s_mean"], nlohmann::json({{"episodes", 5}, {"total", 50.0}, {"physics", 30.0},
                                                        {"other", 20.0}}));
   EXPECT_DOUBLE_EQ(t["select_wall_s_mean"]["a"].get<double>(), 0.5);
+}
+
+TEST(Summary, AnUnfinishedEpisodeCountsAsAFailureAndIsCounted) {
+  const eval::EvalConfig config = eval_test::config();
+  std::vector<nlohmann::json> episodes = eval_test::episodes();
+  episodes.push_back(eval::unfinishedEpisode(3, "b", "killed by signal 11 (Segmentation fault)", -1, 12.0));
+  const nlohmann::json s = eval::summarise(config, eval::rowsOf(episodes), episodes);
+  const nlohmann::json& b = s["variants"][1];
+  EXPECT_EQ(b["episodes"], 3);  // 2 finished and the crashed one
+  EXPECT_EQ(b["unfinished"], 1);
+  EXPECT_EQ(b["first_block"]["successes"], 1);
+  EXPECT_EQ(b["first_block"]["episodes"], 3);
+  EXPECT_EQ(b["all_blocks"]["successes"], 1);
+  EXPECT_EQ(b["all_blocks"]["episodes"], 3);
+  EXPECT_EQ(s["variants"][0]["unfinished"], 0);
+  EXPECT_DOUBLE_EQ(s["timing"]["episode_wall_s_median"].get<double>(), 60.0);
+}
+
+TEST(Summary, SaysWhenDemosComeFromEvaluatedScenes) {
+  eval::EvalConfig config = eval_test::config();
+  const std::vector<nlohmann::json> episodes = eval_test::episodes();
+  EXPECT_EQ(eval::summarise(config, eval::rowsOf(episodes), episodes)["protocol"]["honest"], true);
+  config.demos_from_evaluated_scenes = {"cube_2 (seed 2)"};
+  const nlohmann::json p = eval::summarise(config, eval::rowsOf(episodes), episodes)["protocol"];
+  EXPECT_EQ(p["honest"], false);
+  EXPECT_EQ(p["demos_from_evaluated_scenes"], nlohmann::json({"cube_2 (seed 2)"}));
+}
+
+TEST(DemoOrigins, NamesTheDemosRecordedInAnEvaluatedScene) {
+  const std::vector<eval::DemoOrigin> pool = {{"circle_0", 0}, {"square_1003", 1003}, {"cube_7", 7}, {"cube_1010", 1010}};
+  EXPECT_TRUE(eval::demosFromEvaluatedScenes(pool, {1000, 1001, 1002}).empty());
+  EXPECT_EQ(eval::demosFromEvaluatedScenes(pool, {7, 1003, 1004}),
+            std::vector<std::string>({"square_1003 (seed 1003)", "cube_7 (seed 7)"}));
+  const std::string refusal = eval::evaluatedSceneRefusal({"square_1003 (seed 1003)", "cube_7 (seed 7)"});
+  EXPECT_EQ(refusal.rfind("2 demo(s) of the pool come from scenes this evaluation scores: square_1003 (seed 1003), "
+                          "cube_7 (seed 7).", 0), 0u) << refusal;
+  EXPECT_NE(refusal.find("--allow-demo-scenes"), std::string::npos);
 }
 
 TEST(Summary, AVariantWithoutEpisodesHasZeroRatesAndZeroIntervals) {

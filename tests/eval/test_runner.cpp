@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <chrono>
 #include <fstream>
 
 #include "records.hpp"
@@ -30,7 +31,7 @@ TEST(Progress, CountsSuccessPerVariantAndTheRateOfTheEpisodesRun) {
 }
 
 // The stand-in: seed 12 is killed by a signal, seed 13 crashes before its result, seed 14 finds
-// the input invalid; the others insert their one block when `distance` is reprojection.
+// the input invalid, seed 15 hangs; the others insert their one block when `distance` is reprojection.
 const char* const kFakeServotree = R"(#!/bin/sh
 echo "fake servotree $*"
 result=""; seed=""; distance=""
@@ -46,6 +47,7 @@ case "$seed" in
   12) kill -9 $$ ;;
   13) echo "segmentation fault, say"; exit 1 ;;
   14) echo "unknown distance '$distance'" >&2; exit 2 ;;
+  15) exec sleep 60 ;;
 esac
 verdict=not_grasped; inserted=0
 if [ "$distance" = reprojection ]; then verdict=inserted; inserted=1; fi
@@ -65,9 +67,9 @@ struct Fixture {
     ::chmod(fake.c_str(), 0755);
     config.seeds = std::move(seeds);
   }
-  int run(int jobs, std::string& err) {
+  int run(int jobs, std::string& err, double time_limit_s = 1800) {
     ::testing::internal::CaptureStderr();
-    const int status = eval::runEpisodes(config, {dir / "results", fake, jobs});
+    const int status = eval::runEpisodes(config, {dir / "results", fake, jobs, time_limit_s});
     err = ::testing::internal::GetCapturedStderr();
     return status;
   }
@@ -104,20 +106,41 @@ TEST(Runner, RunsEveryEpisodeAndKeepsThemOnARerun) {
   EXPECT_FALSE(eval::readEpisode(results, "b", 2).is_null());
 }
 
-TEST(Runner, ACrashIsStatusOneAndARerunTriesItAgain) {
+TEST(Runner, ACrashIsRecordedAsAFailedEpisodeAndKeptOnARerun) {
   Fixture f("runner_crash", {12, 13, 1});
   std::string err;
   EXPECT_EQ(f.run(2, err), 1) << err;
-  EXPECT_NE(err.find("eval: episode seed 12 variant a failed (signal 9; log "), std::string::npos) << err;
-  EXPECT_NE(err.find("eval: episode seed 13 variant b failed (exit 1; log " +
-                     (f.dir / "results" / "logs" / "b_13.log").string() + "); a rerun tries it again:\n"
+  EXPECT_NE(err.find("eval: episode seed 12 variant a did not finish (killed by signal 9 (Killed); log "), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("eval: episode seed 13 variant b did not finish (left no readable result (exited with status 1); "
+                     "log " + (f.dir / "results" / "logs" / "b_13.log").string() + "): counted as a failure\n"
                      "  fake servotree run "), std::string::npos) << err;
   EXPECT_NE(err.find("  segmentation fault, say\n"), std::string::npos) << err;
+  EXPECT_NE(err.find("eval: 6/6 episodes | a first 1/3 all 1/3 | b first 0/3 all 0/3"), std::string::npos) << err;
   EXPECT_FALSE(eval::readEpisode(f.dir / "results", "b", 1).is_null());  // the others still ran
-  EXPECT_TRUE(eval::readEpisode(f.dir / "results", "a", 13).is_null());
-  EXPECT_EQ(f.run(1, err), 1) << err;
-  EXPECT_EQ(err.rfind("eval: 2 of 6 episodes already done, kept\n", 0), 0u) << err;
-  EXPECT_NE(err.find("eval: episode seed 13 variant a failed (exit 1; "), std::string::npos) << err;
+  const nlohmann::json crashed = eval::readEpisode(f.dir / "results", "a", 13);
+  ASSERT_FALSE(crashed.is_null());
+  EXPECT_TRUE(eval::isUnfinished(crashed));
+  EXPECT_EQ(crashed["result"]["unfinished"], "left no readable result (exited with status 1)");
+  EXPECT_EQ(crashed["result"]["inserted"], 0);
+  EXPECT_EQ(eval::readEpisode(f.dir / "results", "a", 12)["result"]["unfinished"], "killed by signal 9 (Killed)");
+  // A rerun does not try them again: a crash is the episode's result, like any other failure.
+  EXPECT_EQ(f.run(1, err), 0) << err;
+  EXPECT_EQ(err.rfind("eval: 6 of 6 episodes already done, kept\n", 0), 0u) << err;
+}
+
+TEST(Runner, AnEpisodePastTheTimeLimitIsStoppedAndCountedAsAFailure) {
+  Fixture f("runner_hang", {15, 1});
+  std::string err;
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_EQ(f.run(2, err, 1.0), 1) << err;
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30));  // not the fake's 60 s sleep
+  EXPECT_NE(err.find("eval: episode seed 15 variant a did not finish (ran past the episode time limit of 1 s; log "),
+            std::string::npos) << err;
+  const nlohmann::json hung = eval::readEpisode(f.dir / "results", "b", 15);
+  ASSERT_FALSE(hung.is_null());
+  EXPECT_EQ(hung["result"]["unfinished"], "ran past the episode time limit of 1 s");
+  EXPECT_FALSE(eval::isUnfinished(eval::readEpisode(f.dir / "results", "a", 1)));
 }
 
 TEST(Runner, InvalidInputIsStatusTwoAndStartsNoFurtherEpisode) {
@@ -137,7 +160,8 @@ TEST(Runner, AMissingProgramIsStatusOne) {
   f.fake = f.dir / "no_such_program";
   std::string err;
   EXPECT_EQ(f.run(1, err), 1) << err;  // execv fails: the worker exits 127
-  EXPECT_NE(err.find("eval: episode seed 1 variant a failed (exit 127; log "), std::string::npos) << err;
+  EXPECT_NE(err.find("eval: episode seed 1 variant a did not finish (exited with status 127; log "), std::string::npos)
+      << err;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "servotree/sim/block_verdict.hpp"
 #include "servotree/sim/world.hpp"
 #include "sim_test_util.hpp"
 
@@ -88,6 +89,66 @@ TEST(World, BlockReleasedAboveAWrongHoleStaysOnTheLid) {
     EXPECT_TRUE(s.hole_passed.empty());
     EXPECT_GT(world.blockPose(b).translation().z(), world.lidTopZ()) << block_name << " over " << hole_name;
   }
+}
+
+// The sceptic's rule: in the box through its own hole is not enough. A block too tall for the
+// box stands on the table inside it with its top still in the hole (its centre is below the lid,
+// so a check of the centre would count it): jammed, not inserted.
+TEST(World, ABlockStuckInItsOwnHoleIsJammedNotInserted) {
+  SceneSpec scene = test::shippedScene("shape_sorting");
+  const int b = scene.blockIndex("square");
+  scene.box.outer_size_m.z() = 0.05;  // 4 cm below the lid, for a block 6 cm tall
+  scene.blocks[b].height_m = 0.06;
+  World world(scene, 1);
+  const int hole = scene.holeIndex("square");
+  world.placeBlock(b, above(world.holePose(hole), scene.blocks[b].height_m / 2 + 0.01, 0.0));
+  world.stepFor(2.0);
+  const BlockStatus s = world.blockStatus(b);
+  EXPECT_EQ(s.hole_passed, "square");
+  EXPECT_TRUE(s.inside_box);  // its centre is below the lid's underside
+  EXPECT_TRUE(s.at_rest);
+  EXPECT_FALSE(s.wholly_inside);
+  EXPECT_FALSE(s.inserted);
+  EXPECT_EQ(std::string(toString(judgeBlock(s, {}))), "jammed");
+}
+
+// Still falling inside the box is not inserted yet; once it lies still it is.
+TEST(World, ABlockInsideTheBoxCountsOnlyOnceAtRest) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  World world(scene, 1);
+  const int b = scene.blockIndex("circle");
+  const Eigen::Isometry3d T_hole = world.holePose(scene.holeIndex("circle"));
+  world.placeBlock(b, above(T_hole, scene.blocks[b].height_m / 2 + 0.005, 0.0));
+  bool seen_falling_inside = false;
+  for (int i = 0; i < 200 && !world.blockStatus(b).inserted; ++i) {
+    world.step();
+    const BlockStatus s = world.blockStatus(b);
+    if (s.wholly_inside && !s.at_rest) {
+      seen_falling_inside = true;
+      EXPECT_FALSE(s.inserted) << "step " << i;
+    }
+  }
+  EXPECT_TRUE(seen_falling_inside);
+  world.stepFor(1.0);
+  EXPECT_TRUE(world.blockStatus(b).inserted);
+  EXPECT_TRUE(world.blockStatus(b).at_rest);
+}
+
+// A block leaning on the outside of the box, at rest on the table beside it, is not in it.
+TEST(World, ABlockRestingAgainstTheBoxIsNotInserted) {
+  const SceneSpec scene = test::shippedScene("shape_sorting");
+  World world(scene, 1);
+  const int b = scene.blockIndex("triangle");
+  Eigen::Isometry3d T = world.holePose(scene.holeIndex("triangle"));
+  // Just outside the box's front wall, on the table.
+  T.translation() += T.linear() * Eigen::Vector3d(0, -(scene.box.outer_size_m.y() / 2 + 0.03), 0);
+  T.translation().z() = scene.blocks[b].height_m / 2 + 0.002;
+  world.placeBlock(b, T);
+  world.stepFor(1.5);
+  const BlockStatus s = world.blockStatus(b);
+  EXPECT_FALSE(s.inside_box);
+  EXPECT_FALSE(s.inserted);
+  EXPECT_EQ(std::string(toString(judgeBlock(s, {}))), "on_table");
 }
 
 TEST(World, SameSeedGivesTheSameStates) {

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -39,6 +40,7 @@ struct Child {
   int fd = -1;  // the read end of the child's report pipe
   std::string report;
   std::chrono::steady_clock::time_point started;
+  bool killed_for_time = false;
 };
 
 // In the child: dies with the parent, then runs the task and exits without the parent's
@@ -76,9 +78,36 @@ ChildEnd reap(Child& child) {
   end.report = std::move(child.report);
   end.started = child.started;
   end.ended = std::chrono::steady_clock::now();
+  end.timed_out = child.killed_for_time;
   if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);
   else if (WIFEXITED(status)) end.exit_status = WEXITSTATUS(status);
   return end;
+}
+
+// How long poll() may wait: until the next idle call or the earliest deadline of a child not
+// yet killed, whichever comes first; -1 (for ever) when there is neither.
+int pollTimeoutMs(const std::vector<Child>& running, const ChildPoolOptions& options) {
+  long wait_ms = options.idle_interval.count() > 0 && options.on_idle ? long(options.idle_interval.count()) : -1;
+  if (options.time_limit.count() <= 0) return int(wait_ms);
+  const auto now = std::chrono::steady_clock::now();
+  for (const Child& child : running) {
+    if (child.killed_for_time) continue;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(child.started + options.time_limit - now);
+    const long ms = std::max(0L, long(left.count()) + 1);
+    if (wait_ms < 0 || ms < wait_ms) wait_ms = ms;
+  }
+  return int(wait_ms);
+}
+
+// Kills every child running past the time limit; its pipe then closes and it is reaped as usual.
+void killOverdue(std::vector<Child>& running, const ChildPoolOptions& options) {
+  if (options.time_limit.count() <= 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  for (Child& child : running)
+    if (!child.killed_for_time && now - child.started >= options.time_limit) {
+      ::kill(child.pid, SIGKILL);
+      child.killed_for_time = true;
+    }
 }
 
 }  // namespace
@@ -124,13 +153,11 @@ std::size_t runInChildProcesses(std::size_t count, const ChildPoolOptions& optio
     // A child's report pipe closes when the child (or the program it exec'd) ends.
     std::vector<pollfd> fds;
     for (const Child& child : running) fds.push_back({child.fd, POLLIN, 0});
-    const int timeout_ms = options.idle_interval.count() > 0 && options.on_idle
-                               ? static_cast<int>(options.idle_interval.count())
-                               : -1;
-    const int n = ::poll(fds.data(), fds.size(), timeout_ms);
+    const int n = ::poll(fds.data(), fds.size(), pollTimeoutMs(running, options));
+    killOverdue(running, options);
     if (n < 0 && errno == EINTR) continue;
     if (n == 0) {
-      options.on_idle();
+      if (options.on_idle) options.on_idle();
       continue;
     }
     std::vector<std::size_t> finished;

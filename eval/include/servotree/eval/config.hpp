@@ -38,6 +38,9 @@ struct EvalConfig {
   std::string colour_balance = "off";  ///< run --colour-balance
   std::vector<std::string> vary;    ///< run --vary NAME[:STRENGTH], in order
   bool features = false;  ///< --features: rows carry every candidate's distances; training.csv is written
+  /// The pool's demos recorded in an evaluated scene ("circle_3 (seed 1003)"), run anyway with
+  /// --allow-demo-scenes; empty in an honest evaluation (eval/demo_origins.hpp).
+  std::vector<std::string> demos_from_evaluated_scenes;
   Shard shard;
 
   /// The episodes of the whole evaluation, seed-major: (seed, variant index).

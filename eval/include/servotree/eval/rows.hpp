@@ -10,7 +10,8 @@
 namespace servotree::eval {
 
 /// The step verdicts, in the order the summary lists them.
-inline const std::vector<std::string> kVerdicts = {"inserted", "wrong_hole", "dropped", "not_grasped", "out_of_time"};
+inline const std::vector<std::string> kVerdicts = {"inserted", "jammed", "wrong_hole", "dropped", "not_grasped",
+                                                   "out_of_time"};
 /// The failure causes (docs/eval.md, "Failure causes"), in the order the summary and the failure
 /// plot list them.
 inline const std::vector<std::string> kCauses = {"wrong_block",   "servo_failed",  "converged_off",    "no_selection",

@@ -94,17 +94,26 @@ struct CandidateScore {
   std::optional<RobustDistance> robust;  // the robust distance's parts, when it was computed
   std::optional<FrameMatch> match;   // diagnostics, when kept
   cv::Mat reprojection_image;        // live warped into the demo view, when kept
+  // Scored but not to be chosen (Ranking::leaveOut): a demo that already failed in this step.
+  bool left_out = false;
 };
 
 struct Ranking {
   // Only the demos params.filter keeps (never empty), in demo-set order; CandidateScore::index
   // maps a candidate back to the set.
   std::vector<CandidateScore> candidates;
-  // Position in `candidates` (not the demo-set index) of the lowest finite score, ties to the
-  // first; none if all are infinite.
+  // Position in `candidates` (not the demo-set index) of the lowest finite score among those
+  // not left out, ties to the first; none if all are infinite or left out.
   std::optional<std::size_t> best;
-  // Positions in `candidates` by ascending score (infinite last, ties by set order).
+  // Positions in `candidates` by ascending score (infinite last, ties by set order); the left
+  // out ones after all the others.
   std::vector<std::size_t> order() const;
+  // Marks the candidates named in `names` as left out and chooses `best` among the rest. The
+  // scores stay as ranked, so a trace shows what the left-out demo would have scored. Names
+  // that are not candidates are ignored (a demo may have failed in a ranking of another part).
+  void leaveOut(const std::vector<std::string>& names);
+  // Sets `best` from the scores and the left-out marks.
+  void chooseBest();
 };
 
 // Scores the candidates of `demos` (filterCandidates(demos, params.filter)) against `live`.

@@ -9,7 +9,7 @@
 
 namespace servotree::sim {
 
-enum class BlockVerdict { kInserted, kWrongHole, kOutOfTime, kDropped, kNotGrasped, kOnTable };
+enum class BlockVerdict { kInserted, kJammed, kWrongHole, kOutOfTime, kDropped, kNotGrasped, kOnTable };
 
 /// What happened to the block before it was judged.
 struct BlockHistory {
@@ -18,11 +18,13 @@ struct BlockHistory {
   bool not_grasped = false;  ///< the robot went for it (touched, pushed it) but never held it
 };
 
-/// The first that holds: inserted (through its own hole), wrong_hole (inside the box through
-/// another), out_of_time, dropped, not_grasped, on_table (nothing happened to it).
+/// The first that holds: inserted (BlockStatus::inserted), jammed (through its own hole, but
+/// not all of it below the lid, or not at rest: caught at a tilt in the hole), wrong_hole
+/// (inside the box through another), out_of_time, dropped, not_grasped, on_table (nothing
+/// happened to it).
 BlockVerdict judgeBlock(const BlockStatus& status, const BlockHistory& history);
 
-/// "inserted", "wrong_hole", "out_of_time", "dropped", "not_grasped", "on_table".
+/// "inserted", "jammed", "wrong_hole", "out_of_time", "dropped", "not_grasped", "on_table".
 const char* toString(BlockVerdict verdict);
 
 }  // namespace servotree::sim

@@ -19,9 +19,15 @@ namespace servotree::sim {
 
 /// Where a block is, as the success check sees it.
 struct BlockStatus {
-  bool inserted = false;    ///< inside the box, having passed through its own hole
-  bool inside_box = false;  ///< below the lid and within the walls, through whichever hole
+  /// Passed through its own hole, all of it below the lid's underside and within the walls,
+  /// and at rest: what a sceptic looking into the box would accept. A block jammed at a tilt
+  /// in its hole, or still falling, is not inserted.
+  bool inserted = false;
+  bool inside_box = false;  ///< its centre below the lid and within the walls, through whichever hole
+  bool wholly_inside = false;  ///< every point of it below the lid's underside and within the walls
+  bool at_rest = false;     ///< moving slower than 1 cm/s and turning slower than 0.1 rad/s
   std::string hole_passed;  ///< name of the hole it went through; empty if none
+  bool own_hole_passed = false;  ///< hole_passed is the block's own hole
   bool fell_off_table = false;
   bool resting_on_table = false;
 };

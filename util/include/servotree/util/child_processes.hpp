@@ -17,6 +17,7 @@ struct ChildEnd {
   std::string report;    ///< everything it wrote to its report descriptor
   std::chrono::steady_clock::time_point started;  ///< when it was forked
   std::chrono::steady_clock::time_point ended;    ///< when its end was seen
+  bool timed_out = false;  ///< killed (SIGKILL) for running past ChildPoolOptions::time_limit
 
   /// Its wall time, from the fork to its end.
   double wallSeconds() const { return std::chrono::duration<double>(ended - started).count(); }
@@ -33,6 +34,9 @@ struct ChildPoolOptions {
   /// When positive, `on_idle` is called this often while no child ends (a progress redraw).
   std::chrono::milliseconds idle_interval{0};
   std::function<void()> on_idle;
+  /// When positive, a child still running this long after its fork is killed (SIGKILL) and
+  /// reported with ChildEnd::timed_out: a task that hangs cannot stall the pool.
+  std::chrono::milliseconds time_limit{0};
 };
 
 /// Runs tasks 0 .. count-1, started in order, each in a forked child process, at most
