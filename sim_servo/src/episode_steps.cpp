@@ -103,6 +103,7 @@ void EpisodeSteps::close() {
     for (const nlohmann::json& c : step_.select["candidates"]) {
       nlohmann::json out = {{"name", c.value("name", "")}, {"object", c.value("object", "")},
                             {"score", c.contains("score") ? c["score"] : nlohmann::json()}};
+      if (c.value("left_out", false)) out["left_out"] = true;  // failed earlier in this step
       if (out["name"] == row["selected_demo"]) row["selected_block"] = out["object"];
       candidates.push_back(out);
     }

@@ -56,6 +56,25 @@ TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
   const std::string why = robust_circles.rootBlackboard()->get<std::string>("reason");
   EXPECT_TRUE(why.find("would not pass") != std::string::npos || why.find("bare table") != std::string::npos) << why;
 
+  // A demo left out (one that failed in this step) is ranked but not chosen: the next best is,
+  // with the left-out one still scored in the report. Leaving out every demo fails, saying so.
+  // With reprojection every candidate has a finite score, so the next best exists.
+  rig.events.clear();
+  bt::Tree again = rig.factory->createTreeFromText(
+      treeXml(R"(<SelectDemo name="again" distance="reprojection" exclude="square_0;not_a_demo"/>)"));
+  ASSERT_EQ(again.tickOnce(), bt::NodeStatus::SUCCESS);
+  EXPECT_NE(again.rootBlackboard()->get<std::string>("demo"), "square_0");
+  const std::string again_json = rig.eventsOf("select").at(0).json;
+  EXPECT_NE(again_json.find(R"("name":"square_0","object":"square")"), std::string::npos) << again_json;
+  EXPECT_NE(again_json.find(R"("left_out":true)"), std::string::npos) << again_json;
+  EXPECT_EQ(again_json.find(R"("best":"square_0")"), std::string::npos) << again_json;
+  bt::Tree none_left = rig.factory->createTreeFromText(
+      treeXml(R"(<SelectDemo name="none_left" distance="reprojection" exclude="square_0;circle_0;triangle_0"/>)"));
+  EXPECT_EQ(none_left.tickOnce(), bt::NodeStatus::FAILURE);
+  const std::string none_why = none_left.rootBlackboard()->get<std::string>("reason");
+  EXPECT_NE(none_why.find("no candidate left in has a finite reprojection score"), std::string::npos) << none_why;
+  EXPECT_NE(none_why.find("square_0: left out"), std::string::npos) << none_why;
+
   // The learned distance with no weight file given reads the shipped one, which also picks the
   // square: the only demo whose block is in view.
   bt::Tree learned = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo name="learned" distance="learned"/>)"));

@@ -79,6 +79,30 @@ TEST(RunSim, RecoveryTreeRegraspsAfterAForcedDrop) {
   EXPECT_GE(inserted, 2) << r.output;
 }
 
+// The shipped tree tries a failed step again and leaves out the demo that failed: after the
+// forced drop, the next selection of the same step takes another demo (here, of another block:
+// the pool of scene 3 has one demo per block).
+TEST(RunSim, ShippedTreeTriesAFailedStepAgainWithoutTheDemoThatFailed) {
+  const fs::path pool = poolOfScene(3);
+  const fs::path result = scratch("retry.json");
+  const CliRun r = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --seed 3 --demos '" + pool.string() +
+                       "' --fault drop:p=1,max=1 --result '" + result.string() + "'");
+  EXPECT_NE(r.output.find("Recover:"), std::string::npos) << r.output;
+  const nlohmann::json j = readJson(result);
+  EXPECT_EQ(j["faults_fired"], 1);
+  const nlohmann::json& steps = j["steps"];
+  std::size_t dropped = steps.size();
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (steps[k]["reason"].get<std::string>().find("dropped while carrying") != std::string::npos) dropped = k;
+  ASSERT_LT(dropped + 1, steps.size()) << r.output;  // the job went on after the drop
+  EXPECT_NE(steps[dropped + 1]["selected_demo"], steps[dropped]["selected_demo"]) << r.output;
+  for (const nlohmann::json& c : steps[dropped + 1]["candidates"])  // ranked, but left out
+    EXPECT_EQ(c.value("left_out", false), c["name"] == steps[dropped]["selected_demo"]) << c.dump();
+  int inserted = 0;
+  for (const char* block : {"square", "circle", "triangle"}) inserted += j["blocks"][block] == "inserted";
+  EXPECT_GE(inserted, 2) << r.output;
+}
+
 TEST(RunSim, BadInputIsExitStatusTwoWithTheReason) {
   const CliRun no_pool = cli("run '" + tree("shape_sorting.xml") + "' --sim shape_sorting --demos /nonexistent/pool");
   EXPECT_EQ(no_pool.status, 2) << no_pool.output;
