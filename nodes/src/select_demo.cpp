@@ -1,5 +1,6 @@
 #include "servotree/nodes/select_demo.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -26,8 +27,11 @@ bt::PortsList SelectDemo::providedPorts() {
                                    "FAILURE when the fingers in the wrist view are not where the pool's demonstrations "
                                    "saw them (the camera moved on the hand; servo/camera_mounting.hpp)"));
   ports.insert(bt::InputPort<std::string>(
-      "exclude", "", "';'-separated demo names ranked but not chosen (those that already failed in this step); "
-                     "names not in the pool are ignored"));
+      "exclude", "", "';'-separated demo names ranked but not chosen (those that already failed in this step), "
+                     "while another scores within exclude_within times the best; names not in the pool are ignored"));
+  ports.insert(bt::InputPort<double>(
+      "exclude_within", 2.0, "the excluded demos give way only to one scoring at most this many times the best score "
+                             "of all; when none does, the best of all is chosen, excluded or not"));
   ports.insert(reasonPort());
   return ports;
 }
@@ -66,7 +70,9 @@ bt::NodeStatus SelectDemo::tick() {
     invalid(e.what());
   }
   const std::vector<std::string> excluded = splitList(input<std::string>("exclude"));
-  ranking.leaveOut(excluded);
+  const double within = input<double>("exclude_within");
+  if (!(within >= 1.0)) invalid("exclude_within must be a number >= 1, got " + formatShort(within));
+  const bool left_out = ranking.leaveOut(excluded, within);
 
   const std::string distance = servo::toString(ranker_.distance());
   JsonObject json = rankingJson(ranking, ctx.pool, ranker_.distance(), ranker_.part());
@@ -74,7 +80,7 @@ bt::NodeStatus SelectDemo::tick() {
   // What choosing cost (the view and the ranking), for the evaluation's pool-size experiment.
   json.add("selection_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!ranking.best) {
-    const std::string what = "no candidate" + std::string(excluded.empty() ? "" : " left in") + " has a finite " +
+    const std::string what = "no candidate" + std::string(left_out ? " left in" : "") + " has a finite " +
                              distance + " score";
     emitStep("select", what, json);
     std::string why;
@@ -89,7 +95,11 @@ bt::NodeStatus SelectDemo::tick() {
     return fail("the best candidate " + best.name + " scores " + formatShort(best.score) + " (" + distance +
                 "), above max_score " + formatShort(max_score));
   }
-  emitStep("select", "selected " + rankingSummary(ranking, ranker_.distance()), json);
+  const bool taken_again = !left_out && std::find(excluded.begin(), excluded.end(), best.name) != excluded.end();
+  emitStep("select",
+           "selected " + rankingSummary(ranking, ranker_.distance()) +
+               (taken_again ? ", again: no other demo scores within " + formatShort(within) + " times it" : ""),
+           json);
   ctx.selected_object.reset();
   if (best.robust && best.robust->live_footprint)
     ctx.selected_object = TaskContext::SelectedObject{best.name, ranker_.part(), *best.robust->live_footprint};

@@ -187,6 +187,14 @@ std::optional<ShapeAgreement> shapeAgreement(const DemoKeyframe& demo, const Obs
     }
   std::size_t agree[2] = {0, 0}, seen[2] = {0, 0}, closer[2] = {0, 0}, farther[2] = {0, 0};
   const int r = std::max(0, params.window_px);
+  // The moved object's top: its nearest point to the live camera.
+  double top_z = HUGE_VAL;
+  for (const Moved& m : moved)
+    if (m.part == 0) top_z = std::min(top_z, m.z);
+  const auto fallsAway = [&](const Moved& m, double live_z) {
+    return params.surroundings_drop_m > 0.0 && m.part == 1 && std::isfinite(top_z) &&
+           m.z - top_z >= params.surroundings_drop_m && live_z - top_z >= params.surroundings_drop_m;
+  };
   for (const Moved& m : moved) {
     if (m.lu < 0 || m.lv < 0 || m.lu >= live.depth_m.cols || m.lv >= live.depth_m.rows) continue;
     const double tol = std::max(params.tolerance_m, params.tolerance_rel * m.z);
@@ -201,6 +209,11 @@ std::optional<ShapeAgreement> shapeAgreement(const DemoKeyframe& demo, const Obs
         if (d > 0.0f && std::isfinite(d) && (ld == 0.0f || std::abs(d - m.z) < std::abs(ld - m.z))) ld = d;
       }
     if (ld == 0.0f) continue;
+    if (fallsAway(m, ld)) {
+      ++seen[m.part];
+      ++agree[m.part];
+      continue;
+    }
     if (ld < m.z - tol) {
       // Something in front of where the point should be: the object itself (it hides the point
       // from this viewpoint) is no disagreement; anything else (the table a block's height

@@ -52,10 +52,19 @@ std::vector<std::size_t> Ranking::order() const {
   return idx;
 }
 
-void Ranking::leaveOut(const std::vector<std::string>& names) {
-  for (CandidateScore& c : candidates)
-    if (std::find(names.begin(), names.end(), c.name) != names.end()) c.left_out = true;
+bool Ranking::leaveOut(const std::vector<std::string>& names, double within_ratio) {
   chooseBest();
+  if (!best) return false;
+  const double best_of_all = candidates[*best].score;
+  bool any = false;
+  for (CandidateScore& c : candidates)
+    if (std::find(names.begin(), names.end(), c.name) != names.end()) any = c.left_out = true;
+  if (!any) return false;
+  chooseBest();
+  if (best && candidates[*best].score <= within_ratio * best_of_all) return true;
+  for (CandidateScore& c : candidates) c.left_out = false;
+  chooseBest();
+  return false;
 }
 
 void Ranking::chooseBest() {

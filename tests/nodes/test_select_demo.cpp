@@ -56,24 +56,29 @@ TEST(SelectDemo, PicksTheDemoOfTheOnlyBlockInView) {
   const std::string why = robust_circles.rootBlackboard()->get<std::string>("reason");
   EXPECT_TRUE(why.find("would not pass") != std::string::npos || why.find("bare table") != std::string::npos) << why;
 
-  // A demo left out (one that failed in this step) is ranked but not chosen: the next best is,
-  // with the left-out one still scored in the report. Leaving out every demo fails, saying so.
-  // With reprojection every candidate has a finite score, so the next best exists.
+  // A demo left out (one that failed in this step) is ranked but not chosen, while another
+  // scores within exclude_within times the best; the left-out one keeps its score in the report.
+  // Here the other blocks are out of view and score far worse than the square, so by default the
+  // square's demo is taken again (leaving it out would take another block's); with a wide enough
+  // margin the next best is chosen. Names not in the pool are ignored.
   rig.events.clear();
   bt::Tree again = rig.factory->createTreeFromText(
       treeXml(R"(<SelectDemo name="again" distance="reprojection" exclude="square_0;not_a_demo"/>)"));
   ASSERT_EQ(again.tickOnce(), bt::NodeStatus::SUCCESS);
-  EXPECT_NE(again.rootBlackboard()->get<std::string>("demo"), "square_0");
-  const std::string again_json = rig.eventsOf("select").at(0).json;
-  EXPECT_NE(again_json.find(R"("name":"square_0","object":"square")"), std::string::npos) << again_json;
-  EXPECT_NE(again_json.find(R"("left_out":true)"), std::string::npos) << again_json;
-  EXPECT_EQ(again_json.find(R"("best":"square_0")"), std::string::npos) << again_json;
-  bt::Tree none_left = rig.factory->createTreeFromText(
-      treeXml(R"(<SelectDemo name="none_left" distance="reprojection" exclude="square_0;circle_0;triangle_0"/>)"));
-  EXPECT_EQ(none_left.tickOnce(), bt::NodeStatus::FAILURE);
-  const std::string none_why = none_left.rootBlackboard()->get<std::string>("reason");
-  EXPECT_NE(none_why.find("no candidate left in has a finite reprojection score"), std::string::npos) << none_why;
-  EXPECT_NE(none_why.find("square_0: left out"), std::string::npos) << none_why;
+  EXPECT_EQ(again.rootBlackboard()->get<std::string>("demo"), "square_0");
+  const std::string again_message = rig.eventsOf("select").at(0).message;
+  EXPECT_NE(again_message.find(", again: no other demo scores within 2.0 times it"), std::string::npos) << again_message;
+  rig.events.clear();
+  bt::Tree other = rig.factory->createTreeFromText(treeXml(
+      R"(<SelectDemo name="other" distance="reprojection" exclude="square_0;not_a_demo" exclude_within="1000"/>)"));
+  ASSERT_EQ(other.tickOnce(), bt::NodeStatus::SUCCESS);
+  EXPECT_NE(other.rootBlackboard()->get<std::string>("demo"), "square_0");
+  const std::string other_json = rig.eventsOf("select").at(0).json;
+  EXPECT_NE(other_json.find(R"("name":"square_0","object":"square")"), std::string::npos) << other_json;
+  EXPECT_NE(other_json.find(R"("left_out":true)"), std::string::npos) << other_json;
+  EXPECT_EQ(other_json.find(R"("best":"square_0")"), std::string::npos) << other_json;
+  bt::Tree bad = rig.factory->createTreeFromText(treeXml(R"(<SelectDemo exclude_within="0.5"/>)"));
+  EXPECT_THROW(bad.tickOnce(), bt::RuntimeError);
 
   // The learned distance with no weight file given reads the shipped one, which also picks the
   // square: the only demo whose block is in view.

@@ -87,6 +87,13 @@ struct ShapeParams {
   // Ring pixels nearer the demo camera than the object's nearest point minus this are in front of
   // it (the fingers at a pre-grasp keyframe): not part of the object's surroundings, skipped.
   double in_front_margin_m = 0.01;
+  // A ring pixel also agrees when, in the demo and in the live view alike, the surroundings lie
+  // at least this far below the moved object's top (its nearest point to the live camera): the
+  // object's outline is where the demo's was, whatever it stands on. In a tower a block stands on
+  // another block, at another height than its demo's, so its surroundings lie elsewhere than the
+  // demo's; a surface that continues past the outline (the fit on a bigger object) lies within a
+  // block's top of the nearest point and still disagrees. 0 turns it off.
+  double surroundings_drop_m = 0.02;
   int stride_px = 1;  // every stride-th pixel in u and v
   int window_px = 1;  // a moved point agrees with the nearest live depth within this many pixels
 };

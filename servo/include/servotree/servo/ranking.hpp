@@ -108,10 +108,14 @@ struct Ranking {
   // Positions in `candidates` by ascending score (infinite last, ties by set order); the left
   // out ones after all the others.
   std::vector<std::size_t> order() const;
-  // Marks the candidates named in `names` as left out and chooses `best` among the rest. The
-  // scores stay as ranked, so a trace shows what the left-out demo would have scored. Names
-  // that are not candidates are ignored (a demo may have failed in a ranking of another part).
-  void leaveOut(const std::vector<std::string>& names);
+  // Marks the candidates named in `names` as left out and chooses `best` among the rest, as long
+  // as the best of the rest scores at most `within_ratio` times the best score of all (left-out
+  // ones included): a demo that failed gives way to another that fits nearly as well, not to one
+  // that fits far worse (with few demos per object the next one is often another object's).
+  // Otherwise nothing is left out and `best` is the best of all. Returns whether the candidates
+  // were left out. The scores stay as ranked, so a trace shows what the left-out demo would have
+  // scored. Names that are not candidates are ignored.
+  bool leaveOut(const std::vector<std::string>& names, double within_ratio);
   // Sets `best` from the scores and the left-out marks.
   void chooseBest();
 };
