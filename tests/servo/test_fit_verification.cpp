@@ -138,6 +138,33 @@ TEST_F(ServoFitVerification, TheBareTableIsRefusedByItsShapeAlone) {
   EXPECT_GT(block->score(), 0.9);
 }
 
+TEST_F(ServoFitVerification, ABlockStandingOnAnotherHigherThanTheDemosAgreesAroundItsOutline) {
+  // A tower: the demo's block stood on the table, the live one stands on a narrower block, 4 cm
+  // higher (a square on a smaller block). Around its outline the scene falls away as in the demo,
+  // but to the table 4 cm further down than the demo's: with the surroundings judged by their
+  // depth alone the ring would refuse the right fit.
+  world_.scene.boxes[0].T_world_box.translation().z() += 0.04;
+  Box pedestal;
+  pedestal.T_world_box = Eigen::Translation3d(0.01, -0.005, 0.02) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  pedestal.half_extent_m = {0.01, 0.01, 0.02};
+  pedestal.colour = {120, 120, 130};
+  pedestal.id = 3;
+  world_.scene.boxes.push_back(pedestal);
+  world_.T_base_tcp = demo_pose_;
+  const Observation live = world_.observe();
+  const DemoKeyframe target = DemoKeyframe::fromDemo(demo_, 0);
+  const Eigen::Isometry3d A(Eigen::Translation3d(0.0, 0.0, -0.04));  // the fit: 4 cm up (TCP z points down)
+  const std::optional<ShapeAgreement> tower = shapeAgreement(target, live, A);
+  ASSERT_TRUE(tower);
+  EXPECT_GT(tower->inside, 0.9);
+  EXPECT_GT(tower->ring, 0.8);
+  ShapeParams by_depth_alone;
+  by_depth_alone.surroundings_drop_m = 0.0;
+  const std::optional<ShapeAgreement> strict = shapeAgreement(target, live, A, by_depth_alone);
+  ASSERT_TRUE(strict);
+  EXPECT_LT(strict->ring, 0.3);
+}
+
 TEST_F(ServoFitVerification, ASameColourSamePrintBlockOfAnotherShapeIsRefused) {
   // A block half as wide where the demo's lay, in its colour and with its print (the same box
   // id): only the shape tells them apart. At 256x256, so the mask's erosion and the one-pixel
