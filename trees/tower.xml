@@ -9,11 +9,12 @@
   lies (a demo of another level often fits best: the servo makes up the height).
   A step is the shape-sorting step with re-selection (SortOneBlockReselecting: select, servo the
   grasp part, grasp, insert, go home; when that fails, Recover searches the table and the step
-  selects again, up to three attempts: the last block often lies where no demo saw one). The
+  selects again, up to four attempts: the last block often lies where no demo saw one). The
   tree repeats it until the three blocks are sorted, while a block is seen: one standing on the
-  table (ObjectsOnTable), or a stack, too tall to count as one block, that some demo still
-  matches (AnyDemoMatches). It succeeds only when all three were sorted: a stack no demo matches
-  looks like an empty table to both checks, and stopping there is not a finished job.
+  table (ObjectsOnTable), a stack, too tall to count as one block, that some demo still matches
+  (AnyDemoMatches), or, when no demo matches from the home pose, a stack that Recover finds on
+  the table and looks at from above until a demo matches (look_for_the_stack). It succeeds only
+  when all three were sorted: stopping at a stack nothing matches is not a finished job.
   Run it on the simulated Panda (the tower's default pool is recorded once, seeds 0-9):
     servotree run trees/tower.xml --sim tower --seed 1000
   or with a pool of your own (each demo first takes the blocks above its block off, unrecorded):
@@ -50,6 +51,10 @@
     <Fallback>
       <ObjectsOnTable name="a_block_stands_on_the_table"/>
       <AnyDemoMatches name="a_stack_is_seen"/>
+      <!-- A stack no demo matches from the home pose: look at it from above each object on the
+           table, stacks included (up to 13 cm, three blocks), until some demo matches. -->
+      <Recover name="look_for_the_stack" max_object_height_m="0.13"
+               demo="{found_demo}" object="{found_object}" score="{found_score}"/>
     </Fallback>
   </BehaviorTree>
 </root>

@@ -31,6 +31,9 @@ bt::PortsList Recover::providedPorts() {
                                 "the default is measured for reprojection)"),
           bt::InputPort<std::string>("objects", "", "';'-separated target objects the grasp demos must have; empty: every object"),
           bt::InputPort<int>("max_clusters", 6, "at most this many table clusters are visited"),
+          bt::InputPort<double>("max_object_height_m", servo::TableClusterParams{}.max_cluster_height_m,
+                                "clusters up to this high above the table are searched (default: one block; "
+                                "a stack of blocks is taller)"),
           bt::InputPort<double>("lift_min_z_m", 0.25, "the lift ends at least this high (base z of the TCP)"),
           bt::InputPort<double>("lift_m", 0.08, "and at least this far above where it started"),
           bt::InputPort<double>("speed_mps", 0.20, "cap on the TCP speed of every move"),
@@ -49,6 +52,13 @@ bt::NodeStatus Recover::onStart() {
   if (std::isnan(max_score_)) invalid("max_score is not a number");
   max_clusters_ = input<int>("max_clusters");
   if (max_clusters_ < 0) invalid("max_clusters must be >= 0, got " + std::to_string(max_clusters_));
+  clusters_ = servo::TableClusterParams{};
+  clusters_.max_cluster_height_m = input<double>("max_object_height_m");
+  if (!(clusters_.max_cluster_height_m > 0.0) || !std::isfinite(clusters_.max_cluster_height_m))
+    invalid("max_object_height_m must be a positive number, got " + formatShort(clusters_.max_cluster_height_m));
+  // The height band must hold the whole object, the top of its sides included.
+  clusters_.max_height_m = std::max(clusters_.max_height_m, clusters_.max_cluster_height_m + 0.015);
+  if (const std::string problem = clusters_.problem(); !problem.empty()) invalid(problem);
   lift_min_z_m_ = input<double>("lift_min_z_m");
   lift_m_ = input<double>("lift_m");
   if (!std::isfinite(lift_min_z_m_)) invalid("lift_min_z_m is not a finite number");
@@ -233,7 +243,7 @@ std::optional<bt::NodeStatus> Recover::rankHere(const servo::Observation& live, 
 void Recover::collectClusters(const servo::Observation& live, const std::string& where) {
   servo::TableSegmentation seg;
   try {
-    seg = servo::segmentTable(servo::rgbdView(live), live.T_base_tcp * live.T_tcp_cam);
+    seg = servo::segmentTable(servo::rgbdView(live), live.T_base_tcp * live.T_tcp_cam, clusters_);
   } catch (const std::invalid_argument& e) {
     arm().halt();
     invalid(e.what());

@@ -44,6 +44,14 @@ struct RecoverRig {
     world->placeBlock(block(name), T);
     world->stepFor(0.2);
   }
+  /// Stands block `top` on block `bottom`, centred, and lets it settle.
+  void stackOn(const std::string& top, const std::string& bottom) {
+    Eigen::Isometry3d T = world->blockPose(block(bottom));
+    T.translation().z() += world->scene().blocks[block(bottom)].height_m / 2 +
+                           world->scene().blocks[block(top)].height_m / 2 + 0.001;
+    world->placeBlock(block(top), T);
+    world->stepFor(0.5);
+  }
   /// The wrist camera's mask of the block now (ground truth).
   cv::Mat maskOf(const std::string& name) {
     const sim::RenderedImages images = robot->renderWrist();

@@ -108,6 +108,28 @@ TEST(Recover, FailsWithTheSearchSummaryWhenNoClusterMatchesAndSkipsRefusedPoses)
   EXPECT_EQ(tree.rootBlackboard()->get<int>("clusters_visited"), 1);
 }
 
+// A stack is taller than one block: the default search leaves it out as the box walls are left
+// out; with max_object_height_m raised (the tower tree's setting) it is an object to look at.
+TEST(Recover, SearchesAStackOnlyWhenTallObjectsAreAllowed) {
+  const auto visited = [](double max_height_m, std::string& messages) {
+    Rig rig(0, poolOf({"square"}));
+    rig.placeBlock("triangle", 0.95, 0.50);  // far out of reach and view
+    rig.placeBlock("square", 0.95, -0.50);
+    rig.placeBlock("circle", 0.30, 0.08);    // outside the home view, seen from the lift
+    rig.stackOn("square", "circle");
+    EXPECT_EQ(rig.pixelsOf("square"), 0) << "the home view must not see the stack";
+    EXPECT_TRUE(rig.moveTcp(Eigen::Vector3d(0.30, 0.08, 0.20)));
+    bt::Tree tree = rig.factory.createTreeFromText(
+        recoverTree("max_object_height_m=\"" + std::to_string(max_height_m) + "\""));
+    rig.run(tree);
+    messages = rig.messages();
+    return tree.rootBlackboard()->get<int>("clusters_visited");
+  };
+  std::string one_block, stacks;
+  EXPECT_EQ(visited(0.065, one_block), 0) << one_block;
+  EXPECT_GE(visited(0.13, stacks), 1) << stacks;
+}
+
 TEST(Recover, HaltingStopsTheArm) {
   Rig rig(0);
   ASSERT_TRUE(rig.moveTcp(Eigen::Vector3d(0.45, -0.05, 0.12)));
@@ -144,6 +166,13 @@ TEST(Recover, InvalidPortsAreConfigurationErrors) {
   EXPECT_THROW(unknown_object.tickOnce(), bt::RuntimeError);
   bt::Tree negative = rig.factory.createTreeFromText(recoverTree("max_clusters=\"-1\""));
   EXPECT_THROW(negative.tickOnce(), bt::RuntimeError);
+  bt::Tree no_height = rig.factory.createTreeFromText(recoverTree("max_object_height_m=\"0\""));
+  try {
+    no_height.tickOnce();
+    FAIL() << "expected bt::RuntimeError";
+  } catch (const bt::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_object_height_m must be a positive number"), std::string::npos) << e.what();
+  }
   bt::Tree no_mask = rig.factory.createTreeFromText(recoverTree());
   try {
     no_mask.tickOnce();

@@ -83,6 +83,7 @@ class Recover : public TaskNode<bt::StatefulActionNode> {
   // Ports.
   double max_score_ = kDefaultMaxScore;
   int max_clusters_ = 6;
+  servo::TableClusterParams clusters_;  ///< the search's segmentation, max_object_height_m applied
   double speed_mps_ = 0.2;
   double lift_min_z_m_ = 0.25;
   double lift_m_ = 0.08;
