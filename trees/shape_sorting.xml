@@ -6,7 +6,7 @@
   servo its grasp part, grasp, servo its insert part, release, and go back to the home pose;
   repeat while the wrist depth shows a block-sized object on the table (ObjectsOnTable).
   A step that fails (a servo that gives up, a goal the arm refuses, a block that slips out of
-  the fingers) is tried again up to `attempts` times in all (default 4): Recover opens the
+  the fingers) is tried again up to `attempts` times in all (default 3): Recover opens the
   fingers, lifts clear and goes back to the observation pose, and the step starts again from a
   fresh selection that leaves out every demonstration that already failed in this step.
   Run it on the simulated Panda (the default demonstration pool is recorded once):
@@ -75,7 +75,7 @@
     <SubTree ID="SortOneBlockReselecting">
       <input_port name="distance" default="robust">selection distance of SelectDemo</input_port>
       <input_port name="weights" default="">weight file of the learned distance; empty: the shipped one</input_port>
-      <input_port name="attempts" default="4">attempts of one step, the first included</input_port>
+      <input_port name="attempts" default="3">attempts of one step, the first included</input_port>
       <inout_port name="sorted">blocks sorted so far</inout_port>
     </SubTree>
     <SubTree ID="SortOneBlock">

@@ -6,7 +6,7 @@
   that gave up) is followed by Recover (open, lift clear, back to the observation pose, search
   the table for the block if it is not in view) and the step starts again from demo selection,
   so the demonstration that fits the block where it now lies is chosen (SortOneBlockReselecting
-  in shape_sorting.xml, four attempts per step). This file names that tree for the experiment.
+  in shape_sorting.xml, three attempts per step). This file names that tree for the experiment.
   Run it with forced drops during the carry:
     servotree run trees/shape_sorting_recovery.xml --sim shape_sorting --seed 1000 --fault drop:p=0.25
   Compare with the retrack baseline, trees/shape_sorting_retrack.xml.

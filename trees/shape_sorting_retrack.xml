@@ -34,7 +34,7 @@
   <BehaviorTree ID="SortOneBlockRetracking">
     <Sequence>
       <SelectDemo distance="{distance}" weights="{weights}" part="grasp" demo="{demo}" object="{object}" score="{score}"/>
-      <RetryUntilSuccessful num_attempts="4">
+      <RetryUntilSuccessful num_attempts="3">
         <Fallback>
           <Sequence name="follow_the_demo">
             <ServoToFrame name="servo_grasp" demo="{demo}" part="grasp"/>

@@ -9,7 +9,7 @@
   lies (a demo of another level often fits best: the servo makes up the height).
   A step is the shape-sorting step with re-selection (SortOneBlockReselecting: select, servo the
   grasp part, grasp, insert, go home; when that fails, Recover searches the table and the step
-  selects again, up to four attempts: the last block often lies where no demo saw one). The
+  selects again, up to three attempts: the last block often lies where no demo saw one). The
   tree repeats it until the three blocks are sorted, while a block is seen: one standing on the
   table (ObjectsOnTable), a stack, too tall to count as one block, that some demo still matches
   (AnyDemoMatches), or, when no demo matches from the home pose, a stack that Recover finds on
