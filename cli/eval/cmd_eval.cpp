@@ -13,6 +13,7 @@
 #include "servotree/eval/results_folder.hpp"
 #include "servotree/eval/runner.hpp"
 #include "servotree/servo/demo.hpp"
+#include "servotree/servo/demo_set.hpp"
 #include "servotree/sim_servo/episode.hpp"
 #include "tree_loading.hpp"
 
@@ -22,15 +23,14 @@ namespace {
 namespace fs = std::filesystem;
 using eval::EvalConfig;
 
-// Each demo of the pool folder and the scene seed it was recorded in (its manifest only; the
-// images are not read). A damaged manifest throws servo::DemoFormatError naming it.
+// Each demo of the pool folder (the folders DemoSet::load reads) and the scene seed it was
+// recorded in (its manifest only; the images are not read). A damaged manifest throws
+// servo::DemoFormatError naming it.
 std::vector<eval::DemoOrigin> poolOrigins(const fs::path& pool) {
   std::vector<eval::DemoOrigin> origins;
-  for (const fs::directory_entry& entry : fs::directory_iterator(pool)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_directory() || name.empty() || name[0] == '.') continue;
-    const servo::Demonstration demo = servo::loadDemonstrationManifest(entry.path());
-    origins.push_back({demo.name.empty() ? name : demo.name, demo.scene_seed});
+  for (const fs::path& dir : servo::DemoSet::folders(pool)) {
+    const servo::Demonstration demo = servo::loadDemonstrationManifest(dir);
+    origins.push_back({demo.name.empty() ? dir.filename().string() : demo.name, demo.scene_seed});
   }
   return origins;
 }

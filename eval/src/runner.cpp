@@ -137,9 +137,10 @@ int runEpisodes(const EvalConfig& config, const RunOptions& options) {
                                                     std::to_string(long(options.episode_time_limit_s)) + " s"
                                 : code == 0 || code == 1 ? "left no readable result (" + end.describe() + ")"
                                                          : end.describe();
-        writeEpisode(options.dir, name(task), seed, unfinishedEpisode(seed, name(task), why, code, end.wallSeconds()));
+        const nlohmann::json record = unfinishedEpisode(seed, name(task), why, code, end.wallSeconds());
+        writeEpisode(options.dir, name(task), seed, record);
         fs::remove(result_file);
-        progress.ran(variant, readEpisode(options.dir, name(task), seed)["result"]);
+        progress.ran(variant, record["result"]);
         std::cerr << "eval: episode seed " << seed << " variant " << name(task) << " did not finish (" << why
                   << "; log " << log.string() << "): counted as a failure\n" << lastLines(log, 6);
         if (status == 0) status = 1;

@@ -80,14 +80,12 @@ bt::NodeStatus SelectDemo::tick() {
   // What choosing cost (the view and the ranking), for the evaluation's pool-size experiment.
   json.add("selection_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!ranking.best) {
-    const std::string what = "no candidate" + std::string(left_out ? " left in" : "") + " has a finite " +
-                             distance + " score";
-    emitStep("select", what, json);
+    // leaveOut never leaves a finite candidate out alone: no best means no finite score at all.
+    emitStep("select", "no candidate has a finite " + distance + " score", json);
     std::string why;
     for (const servo::CandidateScore& c : ranking.candidates)
-      why += (why.empty() ? "" : "; ") + c.name +
-             (c.left_out ? ": left out" : c.note.empty() ? "" : ": " + c.note);
-    return fail(what + " (" + why + ")");
+      why += (why.empty() ? "" : "; ") + c.name + (c.note.empty() ? "" : ": " + c.note);
+    return fail("no candidate has a finite " + distance + " score (" + why + ")");
   }
   const servo::CandidateScore& best = ranking.candidates[*ranking.best];
   if (best.score > max_score) {

@@ -10,7 +10,7 @@ namespace servotree::servo {
 
 namespace fs = std::filesystem;
 
-DemoSet DemoSet::load(const fs::path& root) {
+std::vector<fs::path> DemoSet::folders(const fs::path& root) {
   std::error_code ec;
   if (!fs::is_directory(root, ec))
     throw DemoFormatError("demo set '" + root.string() + "': is not a folder");
@@ -20,9 +20,14 @@ DemoSet DemoSet::load(const fs::path& root) {
     if (!entry.is_directory() || name.empty() || name[0] == '.') continue;
     dirs.push_back(entry.path());
   }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+DemoSet DemoSet::load(const fs::path& root) {
+  const std::vector<fs::path> dirs = folders(root);
   if (dirs.empty())
     throw DemoFormatError("demo set '" + root.string() + "': holds no demo folder");
-  std::sort(dirs.begin(), dirs.end());
   DemoSet set;
   for (const fs::path& dir : dirs) {
     DemoSetEntry entry;

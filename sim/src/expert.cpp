@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "servotree/robot/pose.hpp"
+#include "servotree/sim/block_verdict.hpp"
 
 namespace servotree::sim {
 namespace {
@@ -274,11 +275,15 @@ EpisodeResult judgeBlock(const World& world, int block) {
   r.hole_passed = s.hole_passed;
   r.fell_off_table = s.fell_off_table;
   r.sim_time_s = world.time();
-  if (!r.success)
-    r.failure = s.own_hole_passed ? std::string("block went in through its own hole but ") +
-                                        (!s.wholly_inside ? "sticks up above the lid's underside" : "is still moving")
-                : s.inside_box    ? "block went in through the wrong hole '" + s.hole_passed + "'"
-                                  : (s.fell_off_table ? "block fell off the table" : "block is not in the box");
+  switch (judgeBlock(s, BlockHistory{})) {
+    case BlockVerdict::kInserted: break;
+    case BlockVerdict::kJammed:
+      r.failure = std::string("block went in through its own hole but ") +
+                  (!s.wholly_inside ? "sticks up above the lid's underside" : "is still moving");
+      break;
+    case BlockVerdict::kWrongHole: r.failure = "block went in through the wrong hole '" + s.hole_passed + "'"; break;
+    default: r.failure = s.fell_off_table ? "block fell off the table" : "block is not in the box";
+  }
   return r;
 }
 

@@ -30,6 +30,9 @@ class DemoSet {
   // with '.', e.g. a save in progress) and plain files are skipped. Throws DemoFormatError if
   // `root` is not a folder, holds no demo, or a sub-folder is not a valid demo.
   static DemoSet load(const std::filesystem::path& root);
+  // The demo folders load() reads, in name order, without reading them. Throws DemoFormatError
+  // if `root` is not a folder; the list may be empty.
+  static std::vector<std::filesystem::path> folders(const std::filesystem::path& root);
 
   // A set built from demos already in memory (their frame 0 must have images); dirs are empty.
   static DemoSet fromDemonstrations(std::vector<Demonstration> demos);
